@@ -1,18 +1,16 @@
-// Display transform of linear light (relviz.render.numpy_renderer.encode_display): exposure and gain,
-// negatives clipped, 1 − e^{−x} per channel (bright light saturates toward white), sRGB encoding.
+// The display pass of a frame with stars: the linear light of the sky and the stars (a float target
+// u_pad pixels wider on every side) through the display transform (colour.glsl: display_encode).
 
 #if defined VERTEX_SHADER
 #include "fullscreen.glsl"
 
 #elif defined FRAGMENT_SHADER
+#include "colour.glsl"
 uniform sampler2D u_linear;
-uniform float u_scale;   // exposure × display gain
+uniform int u_pad;
+uniform float u_display_scale;   // exposure × display gain
 out vec4 frag_color;
-vec3 srgb_encode(vec3 c) {
-    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
 void main() {
-    vec3 x = max(texelFetch(u_linear, ivec2(gl_FragCoord.xy), 0).rgb * u_scale, vec3(0.0));
-    frag_color = vec4(srgb_encode(1.0 - exp(-x)), 1.0);
+    frag_color = vec4(display_encode(texelFetch(u_linear, ivec2(gl_FragCoord.xy) + u_pad, 0).rgb, u_display_scale), 1.0);
 }
 #endif

@@ -1,8 +1,10 @@
-// The sky, per pixel: viewing direction → aberration → look angle → table → sky → shift → colour.
+// The sky, per pixel: viewing direction → aberration → look angle → table → sky → shift → colour,
+// through the display transform (colour.glsl: display_encode) into the frame; LINEAR_OUTPUT writes
+// the linear light instead (a float target, where the stars are added before shaders/display.glsl),
+// OUTPUT_SKY_DIRECTION each pixel's sky direction, for accuracy checks.
 // The GLSL twin of relviz.render.numpy_renderer.sky_radiance; switches and styles arrive as #defines
 // (ABERRATION, DOPPLER, INTENSITY, LENSING, GRAVITATIONAL_SHIFT, AMPLIFICATION_MAP, FLAT, MAXIMAL,
-// BACKGROUND_*, STEREOGRAPHIC, SUPERSAMPLE and the SkyStyle constants; OUTPUT_SKY_DIRECTION makes
-// the pass write each pixel's sky direction instead of its light, for accuracy checks).
+// BACKGROUND_*, STEREOGRAPHIC, SUPERSAMPLE and the SkyStyle constants).
 // sample_radiance = trace_ray (the frames) → land (origin, table, sky direction) → emission (the
 // background) → observed_light (shifts, intensity, amplification); the formulas they call live in
 // physics.glsl, each beside the name of its numpy twin and held to it by tests/render/test_glsl_parity.py.
@@ -18,6 +20,7 @@
 uniform mat3 u_camera;      // camera (right, up, forward) → observer's local axes
 uniform mat3 u_to_sky;      // local axes → sky
 uniform vec2 u_size;        // image size in pixels
+uniform vec2 u_origin;      // the image's corner in the target (its padding when the stars follow)
 uniform float u_plane_scale;  // image-plane units per pixel
 
 // boosts as (speed, γ, 1 − speed, 0), 1 − speed from γ in double precision
@@ -45,6 +48,7 @@ uniform float u_sky_temperature;
 uniform float u_cap_intensity;
 uniform float u_white_hole_temperature;
 uniform sampler2D u_milky_way;  // (T, I) per texel, equirectangular, row 0 = north
+uniform float u_display_scale;  // exposure × display gain
 
 out vec4 frag_color;
 
@@ -248,7 +252,8 @@ vec3 sample_radiance(vec2 pixel) {
 }
 
 void main() {
-    vec2 corner = vec2(gl_FragCoord.x - 0.5, u_size.y - gl_FragCoord.y - 0.5);  // top-left of this pixel
+    vec2 fragment = gl_FragCoord.xy - u_origin;
+    vec2 corner = vec2(fragment.x - 0.5, u_size.y - fragment.y - 0.5);  // top-left of this pixel
     vec3 total = vec3(0.0);
     for (int j = 0; j < SUPERSAMPLE; ++j) {
         for (int i = 0; i < SUPERSAMPLE; ++i) {
@@ -256,6 +261,11 @@ void main() {
             total += sample_radiance(corner + offset);
         }
     }
-    frag_color = vec4(total / float(SUPERSAMPLE * SUPERSAMPLE), 1.0);
+    total /= float(SUPERSAMPLE * SUPERSAMPLE);
+#if defined LINEAR_OUTPUT || defined OUTPUT_SKY_DIRECTION
+    frag_color = vec4(total, 1.0);
+#else
+    frag_color = vec4(display_encode(total, u_display_scale), 1.0);
+#endif
 }
 #endif

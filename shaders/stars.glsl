@@ -3,10 +3,13 @@
 // for the image order u_order — the GLSL twin of relviz.render.stars.star_sprites: φ★ → φ∞ = kπ ± φ★
 // → ψ by the table's inverse → n_P → the observer's sky by the inverse aberration → the pixel, then
 // 1 + z and f as relviz.physics.optics.trace finds them along that ray, the flux
-// F = 10^(−0.4 m_bol) f (1 + z)^−4, T★/(1 + z), and the blob's width (blob_sigma). Images too faint or
-// off the screen get v_keep = 0. Geometry stage: a triangle around the 3σ circle of each kept
-// image (nothing for the others). Fragment stage: the blob, flux · exp(−d²/2σ²) / (2πσ²).
-// CAPTURE: the vertex stage alone, its outputs read back by transform feedback (tests, bench).
+// F = 10^(−0.4 m_bol) f (1 + z)^−4, T★/(1 + z), and the blob's width (blob_sigma). Each kept image
+// is one GL point whose square holds its 3σ circle, drawn into the star-light target, which is
+// padded by u_pad pixels on every side so that an image centred just off the screen still reaches
+// it (GL drops a point whose centre is outside the viewport); images too faint or off the screen
+// get v_keep = 0 and a position outside the clip volume. Fragment stage: the blob,
+// flux · exp(−d²/2σ²) / (2πσ²). Captured by transform feedback (no fragment stage), the vertex
+// outputs are the images themselves (tests, bench).
 // Switch #defines as in the sky program (ABERRATION, DOPPLER, INTENSITY, GRAVITATIONAL_SHIFT,
 // AMPLIFICATION, FLAT, STEREOGRAPHIC), LENSED where a deflection table bends the rays.
 
@@ -37,14 +40,14 @@ uniform float u_edge;          // ψ_a, the edge of our sky's branch
 uniform sampler2D u_inverse;   // ln ε on a uniform grid of φ∞
 uniform vec4 u_inverse_grid;
 uniform vec2 u_log_eps_range;
-uniform float u_bound;         // culling bound of this order (see relviz.render.stars.order_bound), 0: none
 uniform float u_star_gain;     // STAR_GAIN
 uniform float u_faintest;      // FAINTEST / exposure
 uniform float u_display_scale; // exposure · display gain
+uniform float u_pad;           // the star-light target's margin (pixels) on every side
 
-out vec2 v_center;   // pixels from the top-left corner
-out vec3 v_flux;     // linear sRGB, integrated over the blob
-out float v_sigma;
+flat out vec2 v_center;   // pixels from the top-left corner
+flat out vec3 v_flux;     // linear sRGB, integrated over the blob
+flat out float v_sigma;
 out float v_one_plus_z;
 out float v_amplification;
 out float v_keep;
@@ -54,6 +57,8 @@ void drop() {
     v_center = vec2(0.0);
     v_flux = vec3(0.0);
     v_sigma = v_one_plus_z = v_amplification = 0.0;
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: no fragment
+    gl_PointSize = 1.0;
 }
 
 // The order-u_order image of a star at `local` in the free-fall frame P: its direction n_P, look
@@ -62,7 +67,6 @@ bool image_in_free_fall_frame(vec3 local, out vec3 n_p, out float psi, out float
     eps = 0.0;
 #ifdef LENSED
     float phi_star = look_angle(local);
-    if (u_bound > 0.0 && in_flux * u_bound < abs(sin(phi_star))) return false;
     float target = image_azimuth(phi_star, u_order);
     eps = edge_offset_of_azimuth(target, u_inverse, u_inverse_grid, u_log_eps_range, u_table, u_branch0,
                                  u_table_n);
@@ -157,47 +161,24 @@ void main() {
     v_one_plus_z = one_plus_z;
     v_amplification = amplification;
     v_keep = 1.0;
-}
-
-#elif defined GEOMETRY_SHADER
-layout(points) in;
-layout(triangle_strip, max_vertices = 3) out;
-in vec2 v_center[];
-in vec3 v_flux[];
-in float v_sigma[];
-in float v_keep[];
-uniform vec2 u_size;
-flat out vec2 g_center;
-flat out vec3 g_flux;
-flat out float g_sigma;
-void main() {
-    if (v_keep[0] == 0.0) return;
-    vec2 center = vec2(v_center[0].x, u_size.y - v_center[0].y);  // window coordinates
-    // one equilateral triangle whose inscribed circle (radius 3σ) holds every pixel centre within the
-    // cut: a third more fragments than a square, half the primitives (each costs ~1 µs on llvmpipe)
-    float inradius = SPRITE_RADIUS_SIGMAS * v_sigma[0] + 0.01;
-    const vec2 corners[3] = vec2[3](vec2(0.0, 2.0), vec2(-1.7320508, -1.0), vec2(1.7320508, -1.0));
-    for (int i = 0; i < 3; ++i) {
-        g_center = center;
-        g_flux = v_flux[0];
-        g_sigma = v_sigma[0];
-        gl_Position = vec4(2.0 * (center + corners[i] * inradius) / u_size - 1.0, 0.0, 1.0);
-        EmitVertex();
-    }
-    EndPrimitive();
+    vec2 target_size = u_size + 2.0 * u_pad;
+    gl_Position = vec4(2.0 * (vec2(pixel.x, u_size.y - pixel.y) + u_pad) / target_size - 1.0, 0.0, 1.0);
+    gl_PointSize = 2.0 * (SPRITE_RADIUS_SIGMAS * v_sigma + 0.01);  // the square around the 3σ circle
 }
 
 #elif defined FRAGMENT_SHADER
 #include "constants.glsl"
-flat in vec2 g_center;
-flat in vec3 g_flux;
-flat in float g_sigma;
+flat in vec2 v_center;
+flat in vec3 v_flux;
+flat in float v_sigma;
+uniform vec2 u_size;
+uniform float u_pad;
 out vec4 frag_color;
 void main() {
     // relviz.render.stars.splat_stars: flux · exp(−d²/2σ²) / (2πσ²), cut at SPRITE_RADIUS_SIGMAS
-    vec2 d = gl_FragCoord.xy - g_center;
-    float q = dot(d, d) / (g_sigma * g_sigma);
+    vec2 d = gl_FragCoord.xy - (vec2(v_center.x, u_size.y - v_center.y) + u_pad);
+    float q = dot(d, d) / (v_sigma * v_sigma);
     if (q > SPRITE_RADIUS_SIGMAS * SPRITE_RADIUS_SIGMAS) discard;
-    frag_color = vec4(g_flux * exp(-0.5 * q) / (2.0 * PI * g_sigma * g_sigma), 0.0);
+    frag_color = vec4(v_flux * exp(-0.5 * q) / (2.0 * PI * v_sigma * v_sigma), 0.0);
 }
 #endif

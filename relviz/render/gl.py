@@ -10,7 +10,9 @@ Programs are described by data — a shader file and its #defines — and cached
 (STYLE.md: "variants by define"); ``#include "file"`` is resolved here and a ``#line`` directive keeps
 error messages pointing at the right file line. Frame = sky pass (linear light, float texture) +
 star images (additive: the GPU finds every image of every star from the star list and the tables,
-uploaded once per magnitude limit and per radius) + display pass (exposure, tone map, sRGB).
+uploaded once per magnitude limit and per radius) into a float target of star light; then the sky
+pass, the frame's last: each pixel's light from the sky plus the star light under it, through the
+display transform (exposure, tone map, sRGB) into the target.
 """
 
 from __future__ import annotations
@@ -38,6 +40,9 @@ from relviz.scene import Scene
 from relviz.view import View
 
 PROGRAM_CACHE_SIZE = 16  # compiled programs kept (one per switch combination; about 2.6 MB each on llvmpipe)
+STAR_PAD = int(np.ceil(star_module.OFF_SCREEN_MARGIN)) + 1  # px around the star-light target: GL
+# drops a point centred outside the viewport, and an image centred up to OFF_SCREEN_MARGIN off the
+# screen still reaches into it
 PRECISE_BELOW_FOV_DEG = 1.0  # narrower views trace their directions in double precision (zooms on the edge)
 GL_FLOOR = 330  # the OpenGL (and GLSL) version every context must offer
 GLSL_VERSIONS = (330, 400, 410, 420, 430, 440, 450, 460)
@@ -218,19 +223,18 @@ class SceneRenderer:
         self._table_texture = None
         self._inverse_texture = None
         self._table_key = None
-        self._stars = None  # (magnitude limit, buffer of direction, flux, temperature per star, count, index)
-        self._stars_vao = None  # ((program, buffer), vertex array)
+        self._stars: _StarList | None = None
+        self._candidates = ctx.buffer(reserve=4)  # star indices of the image orders that have a bound
+        self._stars_vao = None  # ((program, buffer), vertex array, the same through the candidates)
         self._milky_way = None
         self.last_times = FrameTimes()
 
     # -- programs ------------------------------------------------------------------------------
-    def program(self, name: str, defines: dict[str, object], geometry: bool = False,
-                varyings: tuple[str, ...] = ()) -> moderngl.Program:
+    def program(self, name: str, defines: dict[str, object], varyings: tuple[str, ...] = ()) -> moderngl.Program:
         """The program of shaders/NAME with these defines, compiled once while it stays among the
-        PROGRAM_CACHE_SIZE most recently used (the others are released). ``geometry``: the file has
-        a geometry stage; ``varyings``: the vertex stage alone, these outputs captured by transform
-        feedback."""
-        key = (name, tuple(sorted(defines.items())), geometry, varyings)
+        PROGRAM_CACHE_SIZE most recently used (the others are released). ``varyings``: the vertex
+        stage alone, these outputs captured by transform feedback."""
+        key = (name, tuple(sorted(defines.items())), varyings)
         if key in self._programs:
             self._programs.move_to_end(key)
             return self._programs[key]
@@ -238,8 +242,7 @@ class SceneRenderer:
         if varyings:
             program = self.ctx.program(vertex_shader=stage("VERTEX"), varyings=list(varyings))
         else:
-            program = self.ctx.program(vertex_shader=stage("VERTEX"), fragment_shader=stage("FRAGMENT"),
-                                       geometry_shader=stage("GEOMETRY") if geometry else None)
+            program = self.ctx.program(vertex_shader=stage("VERTEX"), fragment_shader=stage("FRAGMENT"))
         self._programs[key] = program
         while len(self._programs) > PROGRAM_CACHE_SIZE:
             _, evicted = self._programs.popitem(last=False)
@@ -272,6 +275,8 @@ class SceneRenderer:
 
     # -- resources -----------------------------------------------------------------------------
     def linear_target(self, width: int, height: int):
+        """An RGBA32F texture of this size and its framebuffer (linear light, or traced directions),
+        replaced when the size changes."""
         key = ("linear", width, height)
         if key not in self._targets:
             for old in [k for k in self._targets if k[0] == "linear"]:  # one linear target at a time
@@ -313,18 +318,18 @@ class SceneRenderer:
         self._inverse_texture.write(inverse.tobytes())
         self._table_key = key
 
-    def _upload_stars(self, magnitude_limit: float):
+    def _upload_stars(self, magnitude_limit: float) -> "_StarList":
         """The catalogue's stars to the limit as a vertex buffer (direction, flux, temperature), once
-        per limit, brightest first (neighbouring shader invocations then pass or fail the culling
-        bound together); returns (buffer, count, the drawn_stars index of each vertex)."""
-        if self._stars is None or self._stars[0] != magnitude_limit:
+        per limit, brightest first (neighbouring shader invocations then take the same branches)."""
+        if self._stars is None or self._stars.magnitude_limit != magnitude_limit:
             if self._stars is not None:
-                self._stars[1].release()
+                self._stars.buffer.release()
             stars = star_module.drawn_stars(magnitude_limit)
             order = np.argsort(-stars.flux, kind="stable")
             data = np.column_stack([stars.directions, stars.flux, stars.temperature])[order].astype("f4")
-            self._stars = (magnitude_limit, self.ctx.buffer(data.tobytes()), len(data), order)
-        return self._stars[1:]
+            self._stars = _StarList(magnitude_limit, self.ctx.buffer(data.tobytes()), order,
+                                    data[:, :3].copy(), stars.flux[order])
+        return self._stars
 
     def _milky_way_texture(self):
         if self._milky_way is None:
@@ -339,39 +344,63 @@ class SceneRenderer:
         return self._milky_way
 
     # -- drawing -------------------------------------------------------------------------------
-    def draw(self, view: View, width: int, height: int, target: moderngl.Framebuffer) -> None:
-        """Render the view into `target` (sRGB8 colour), of size width × height."""
+    def draw(self, view: View, width: int, height: int, target: moderngl.Framebuffer | None = None,
+             linear: bool = False) -> None:
+        """Render the view into `target` (sRGB8 colour), of size width × height; with ``linear``, into
+        the float target only (``linear_light`` reads it), before exposure and tone mapping.
+
+        Without stars the sky pass draws the frame; with them it draws linear light into a float
+        target STAR_PAD pixels wider on every side, the star images are added there, and the display
+        pass draws the frame."""
         import time
 
         start, cpu_start = time.perf_counter(), time.thread_time()
         view.table  # built (and cached) on first use, so that table_ms is the per-frame table cost
         self._upload_table(view)
         table_done = time.perf_counter()
-        texture, linear_fbo = self.linear_target(width, height)
-        linear_fbo.use()
-        self.ctx.disable(moderngl.BLEND)
-        sky = self._sky_program(view.scene)
-        self._set_view_uniforms(_uniform_setter(sky), view, width, height)
-        star_pass = self._star_pass(view, width, height, geometry=True) if view.scene.sky.stars else None
+        scene = view.scene
+        padded = scene.sky.stars or linear  # drawn into the float target, the stars added there
+        sky = self._sky_program(scene, **({"LINEAR_OUTPUT": True} if padded else {}))
+        put = _uniform_setter(sky)
+        self._set_view_uniforms(put, view, width, height)
+        put("u_origin", (float(STAR_PAD), float(STAR_PAD)) if padded else (0.0, 0.0))
+        put("u_display_scale", float(scene.render.exposure * STYLE.display_gain))
+        star_pass = self._star_pass(view, width, height) if scene.sky.stars else None
         setup_done, cpu_done = time.perf_counter(), time.thread_time()
-        self.draw_fullscreen(sky)
-        if star_pass is not None:
-            self.ctx.enable(moderngl.BLEND)
-            self.ctx.blend_func = moderngl.ONE, moderngl.ONE
-            star_pass(lambda vao, count: vao.render(moderngl.POINTS, vertices=count))
-            self.ctx.disable(moderngl.BLEND)
-        target.use()
         self.ctx.disable(moderngl.BLEND)
-        display = self.program("display.glsl", {})
-        texture.use(0)
-        display["u_linear"] = 0
-        display["u_scale"] = float(view.scene.render.exposure * STYLE.display_gain)
-        self.draw_fullscreen(display)
+        if padded:
+            light, light_fbo = self.linear_target(width + 2 * STAR_PAD, height + 2 * STAR_PAD)
+            light_fbo.use()
+            self.ctx.viewport = (STAR_PAD, STAR_PAD, width, height)
+            self.draw_fullscreen(sky)
+            if star_pass is not None:
+                self.ctx.viewport = (0, 0, width + 2 * STAR_PAD, height + 2 * STAR_PAD)
+                self.ctx.enable(moderngl.BLEND | moderngl.PROGRAM_POINT_SIZE)
+                self.ctx.blend_func = moderngl.ONE, moderngl.ONE
+                star_pass(lambda vao, count, first: vao.render(moderngl.POINTS, vertices=count, first=first))
+                self.ctx.disable(moderngl.BLEND)
+            if not linear:
+                target.use()
+                display = self.program("display.glsl", {})
+                light.use(0)
+                display["u_linear"] = 0
+                display["u_pad"] = STAR_PAD
+                display["u_display_scale"] = float(scene.render.exposure * STYLE.display_gain)
+                self.draw_fullscreen(display)
+        else:
+            target.use()
+            self.draw_fullscreen(sky)
         self.ctx.finish()
         end = time.perf_counter()
         self.last_times = FrameTimes(
             table_ms=1e3 * (table_done - start), setup_ms=1e3 * (setup_done - table_done),
             gl_ms=1e3 * (end - setup_done), cpu_ms=1e3 * (cpu_done - cpu_start))
+
+    def linear_light(self, width: int, height: int) -> np.ndarray:
+        """The (H, W, 3) linear light of the last ``draw(..., linear=True)`` of this size, top row first."""
+        _, framebuffer = self.linear_target(width + 2 * STAR_PAD, height + 2 * STAR_PAD)
+        data = framebuffer.read(viewport=(STAR_PAD, STAR_PAD, width, height), components=3, dtype="f4")
+        return np.frombuffer(data, dtype="f4").reshape(height, width, 3)[::-1].copy()
 
     def sky_directions(self, view: View, width: int, height: int) -> np.ndarray:
         """(H, W, 3) sky directions the shader computes at pixel centres (0 where no sky is seen)."""
@@ -395,35 +424,42 @@ class SceneRenderer:
         width_floats = 9
         records = []
 
-        def capture(vao, count):
+        def capture(vao, count, first):
             out = self.ctx.buffer(reserve=4 * width_floats * count)
-            vao.transform(out, moderngl.POINTS, vertices=count)
+            vao.transform(out, moderngl.POINTS, vertices=count, first=first)
             records.append(np.frombuffer(out.read(), dtype="f4").reshape(count, width_floats).astype(float))
             out.release()
 
         star_pass = self._star_pass(view, width, height, varyings=STAR_CAPTURE)
-        star_pass(capture)
+        drawn = star_pass(capture)  # (order, the star list's vertex of each record) per draw
         kept = [np.flatnonzero(block[:, 8] > 0.5) for block in records]
         data = np.concatenate([block[k] for block, k in zip(records, kept)])
+        vertex = np.concatenate([vertices[k] for (_, vertices), k in zip(drawn, kept)])
         return star_module.StarSprites(
             position=data[:, 0:2], flux=data[:, 2:5], sigma=data[:, 5],
-            order=np.concatenate([np.full(len(k), order) for order, k in enumerate(kept)]).astype(int),
-            one_plus_z=data[:, 6], amplification=data[:, 7], star=self._stars[3][np.concatenate(kept)])
+            order=np.concatenate([np.full(len(k), order) for (order, _), k in zip(drawn, kept)]).astype(int),
+            one_plus_z=data[:, 6], amplification=data[:, 7], star=self._stars.index[vertex])
 
-    def _star_pass(self, view: View, width: int, height: int, geometry: bool = False, varyings=()):
+    def _star_pass(self, view: View, width: int, height: int, varyings=()):
         """The star-image program with this frame's uniforms set; returns ``run(each)``, which calls
-        ``each(vao, count)`` once per image order (u_order set) over the uploaded star list."""
+        ``each(vao, count, first)`` once per image order (u_order set) and returns the star list's
+        vertices each call drew: all of them for order 0, for the higher orders only the stars their
+        culling bound lets through (relviz.render.stars.order_candidates, the numpy reference's
+        rule), found here and drawn through an index buffer, so that the vertex stage runs for a few
+        thousand stars instead of the whole list."""
         scene = view.scene
         observer = view.observer
         table = view.table
-        program = self.program("stars.glsl", star_defines(scene, table is not None), geometry, varyings)
-        buffer, count, _ = self._upload_stars(float(scene.sky.star_magnitude_limit))
-        if self._stars_vao is None or self._stars_vao[0] != (program, buffer):
+        program = self.program("stars.glsl", star_defines(scene, table is not None), varyings=varyings)
+        stars = self._upload_stars(float(scene.sky.star_magnitude_limit))
+        if self._stars_vao is None or self._stars_vao[0] != (program, stars.buffer):
             if self._stars_vao is not None:
-                self._stars_vao[1].release()
-            vao = self.ctx.vertex_array(program, [(buffer, "3f 1f 1f", "in_direction", "in_flux", "in_temperature")])
-            self._stars_vao = ((program, buffer), vao)
-        vao = self._stars_vao[1]
+                for vao in self._stars_vao[1:]:
+                    vao.release()
+            content = [(stars.buffer, "3f 1f 1f", "in_direction", "in_flux", "in_temperature")]
+            self._stars_vao = ((program, stars.buffer), self.ctx.vertex_array(program, content),
+                               self.ctx.vertex_array(program, content, self._candidates, index_element_size=4))
+        _, every_star, candidate_stars = self._stars_vao
 
         put = _uniform_setter(program)
         self._set_view_uniforms(put, view, width, height)
@@ -434,6 +470,7 @@ class SceneRenderer:
         put("u_star_gain", float(star_module.STAR_GAIN))
         put("u_faintest", float(star_module.FAINTEST / scene.render.exposure))
         put("u_display_scale", float(scene.render.exposure * STYLE.display_gain))
+        put("u_pad", float(STAR_PAD))
         orders = 0
         if table is not None:
             branch = table.branch(SKY)
@@ -446,11 +483,31 @@ class SceneRenderer:
             orders = star_module.image_orders(view, width)
         bounds = star_module.order_bounds(view, orders)
 
+        draws, candidates, offset = [], [], 0  # per order: (vertex array, star-list vertices, first index)
+        if np.any(bounds > 0.0):
+            sin_phi_star = np.sqrt(np.maximum(1.0 - (stars.directions @ view.to_sky[:, 0]) ** 2, 0.0))
+        for bound in bounds:
+            if bound > 0.0:
+                vertices = star_module.order_candidates(stars.flux, sin_phi_star, bound)
+                draws.append((candidate_stars, vertices, offset))
+                candidates.append(vertices)
+                offset += len(vertices)
+            else:
+                draws.append((every_star, np.arange(len(stars.flux)), 0))
+        if candidates:
+            indices = np.concatenate(candidates).astype("i4")
+            if self._candidates.size < indices.nbytes:
+                self._candidates.orphan(max(indices.nbytes, 2 * self._candidates.size))
+            self._candidates.write(indices.tobytes())
+
         def run(each):
-            for k, bound in enumerate(bounds):
-                put("u_order", k)
-                put("u_bound", float(bound))
-                each(vao, count)
+            drawn = []
+            for k, (vao, vertices, first) in enumerate(draws):
+                if len(vertices):
+                    put("u_order", k)
+                    each(vao, len(vertices), first)
+                    drawn.append((k, vertices))
+            return drawn
 
         return run
 
@@ -499,6 +556,18 @@ class SceneRenderer:
         if scene.sky.background == "milky-way":
             self._milky_way_texture().use(3)
             put("u_milky_way", 3)
+
+
+@dataclass(frozen=True)
+class _StarList:
+    """The uploaded star list: its vertex buffer and, per vertex, its drawn_stars index, J2000
+    direction (float32, as the GPU has it) and bolometric flux."""
+
+    magnitude_limit: float
+    buffer: moderngl.Buffer
+    index: np.ndarray
+    directions: np.ndarray
+    flux: np.ndarray
 
 
 def _unit_or_zero(v):
@@ -628,7 +697,5 @@ class Renderer:
     def render_linear(self, view: View) -> np.ndarray:
         """The frame's linear light (H, W, 3) float32, before exposure and tone mapping."""
         with self.ctx:
-            self.scene_renderer.draw(view, self.width, self.height, self._fbo)
-            texture, _ = self.scene_renderer.linear_target(self.width, self.height)
-            data = np.frombuffer(texture.read(), dtype="f4").reshape(self.height, self.width, 4)
-        return data[::-1, :, :3].copy()
+            self.scene_renderer.draw(view, self.width, self.height, linear=True)
+            return self.scene_renderer.linear_light(self.width, self.height)

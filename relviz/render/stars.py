@@ -184,9 +184,7 @@ def _images_in_free_fall_frame(view: View, stars, local: np.ndarray, width: int)
     faintest = FAINTEST / view.scene.render.exposure
     n_p, index, order = [], [], []
     for k, reach in enumerate(order_bounds(view, image_orders(view, width))):
-        candidates = np.arange(len(local))
-        if reach > 0.0:
-            candidates = np.flatnonzero(stars.flux * reach > np.abs(np.sin(phi_star)))
+        candidates = order_candidates(stars.flux, np.abs(np.sin(phi_star)), reach)
         psi = branch.look_angles(image_azimuth(phi_star[candidates], k))
         ok = np.isfinite(psi)
         candidates, psi = candidates[ok], psi[ok]
@@ -230,6 +228,14 @@ def order_bounds(view: View, orders: int) -> np.ndarray:
     bounds[1:] = (STAR_GAIN * _largest_boost(view.observer) * BOUND_MARGIN * reach
                   / np.min(np.abs(energy), axis=1) ** 4 / faintest)
     return bounds
+
+
+def order_candidates(flux: np.ndarray, sin_phi_star: np.ndarray, reach: float) -> np.ndarray:
+    """Indices of the stars that can have a visible image of the order whose bound is ``reach``
+    (order_bounds: F B_k > |sin φ★|; every star where B_k = 0)."""
+    if reach <= 0.0:
+        return np.arange(len(flux))
+    return np.flatnonzero(flux * reach > sin_phi_star)
 
 
 def splat_stars(sprites: StarSprites, width: int, height: int) -> np.ndarray:

@@ -3,7 +3,7 @@ releases the others, and a render target replaced by one of another size is rele
 session of switches and resizes (the window's adaptive preview resizes nearly every frame) does not
 grow without end."""
 
-from relviz.render.gl import PROGRAM_CACHE_SIZE, sky_defines
+from relviz.render.gl import PROGRAM_CACHE_SIZE, STAR_PAD, sky_defines
 from relviz.scene import Scene
 from relviz.view import View
 
@@ -38,10 +38,11 @@ def test_recently_used_programs_stay(make_renderer):
 def test_a_replaced_linear_target_is_released(make_renderer):
     renderer = make_renderer(40, 30)
     scene_renderer = renderer.scene_renderer
-    view = View.from_scene(Scene.from_dict({"sky": {"stars": False}, "render": {"supersample": 1}}))
-    old_texture, old_framebuffer = scene_renderer.linear_target(40, 30)
+    view = View.from_scene(Scene.from_dict({"sky": {"stars": True}, "render": {"supersample": 1}}))
     with renderer.ctx:
+        scene_renderer.draw(view, 40, 30, renderer._fbo)  # the sky and the stars in a padded target
+        old_texture, old_framebuffer = scene_renderer.linear_target(40 + 2 * STAR_PAD, 30 + 2 * STAR_PAD)
         scene_renderer.draw(view, 20, 16, renderer._fbo)  # a smaller frame: a new linear target
     assert released(old_texture) and released(old_framebuffer)
-    texture, _ = scene_renderer.linear_target(20, 16)
-    assert texture.size == (20, 16) and not released(texture)
+    texture, _ = scene_renderer.linear_target(20 + 2 * STAR_PAD, 16 + 2 * STAR_PAD)
+    assert texture.size == (20 + 2 * STAR_PAD, 16 + 2 * STAR_PAD) and not released(texture)
