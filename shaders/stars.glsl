@@ -9,11 +9,44 @@
 // it (GL drops a point whose centre is outside the viewport); images too faint or off the screen
 // get v_keep = 0 and a position outside the clip volume. Fragment stage: the blob,
 // flux · exp(−d²/2σ²) / (2πσ²). Captured by transform feedback (no fragment stage), the vertex
-// outputs are the images themselves (tests, bench).
+// outputs are the images themselves (tests, bench). GIVEN_IMAGES: the vertex stage takes images
+// already found (views narrower than 1°, where float32 would misplace them by ~0.1 px).
 // Switch #defines as in the sky program (ABERRATION, DOPPLER, INTENSITY, GRAVITATIONAL_SHIFT,
 // AMPLIFICATION, FLAT, STEREOGRAPHIC), LENSED where a deflection table bends the rays.
 
 #if defined VERTEX_SHADER
+uniform vec2 u_size;
+uniform float u_pad;           // the star-light target's margin (pixels) on every side
+
+flat out vec2 v_center;   // pixels from the top-left corner
+flat out vec3 v_flux;     // linear sRGB, integrated over the blob
+flat out float v_sigma;
+out float v_one_plus_z;
+out float v_amplification;
+out float v_keep;
+
+// The image as one GL point in the padded target, its square holding the 3σ circle.
+void place_point(vec2 pixel, float sigma) {
+    vec2 target_size = u_size + 2.0 * u_pad;
+    gl_Position = vec4(2.0 * (vec2(pixel.x, u_size.y - pixel.y) + u_pad) / target_size - 1.0, 0.0, 1.0);
+    gl_PointSize = 2.0 * (SPRITE_RADIUS_SIGMAS * sigma + 0.01);
+}
+
+#ifdef GIVEN_IMAGES  // images found in float64 by relviz.render.stars.star_sprites (views below 1°)
+in vec2 in_center;
+in vec3 in_light;
+in float in_sigma;
+
+void main() {
+    v_center = in_center;
+    v_flux = in_light;
+    v_sigma = in_sigma;
+    v_one_plus_z = v_amplification = 0.0;
+    v_keep = 1.0;
+    place_point(in_center, in_sigma);
+}
+
+#else
 #include "physics.glsl"
 #include "colour.glsl"
 #include "images.glsl"
@@ -25,7 +58,6 @@ in float in_temperature;
 uniform int u_order;
 uniform mat3 u_from_sky;       // sky → observer's local axes
 uniform mat3 u_camera;         // camera (right, up, forward) → local axes
-uniform vec2 u_size;
 uniform float u_plane_scale;   // image-plane units per pixel
 uniform vec3 u_seen_direction; // the inverse aberration n_obs = aberrate(n_P, −v): direction of −v ...
 uniform vec4 u_seen_boost;     // ... and its boost (speed, γ, 1 − speed, 0)
@@ -43,14 +75,6 @@ uniform vec2 u_log_eps_range;
 uniform float u_star_gain;     // STAR_GAIN
 uniform float u_faintest;      // FAINTEST / exposure
 uniform float u_display_scale; // exposure · display gain
-uniform float u_pad;           // the star-light target's margin (pixels) on every side
-
-flat out vec2 v_center;   // pixels from the top-left corner
-flat out vec3 v_flux;     // linear sRGB, integrated over the blob
-flat out float v_sigma;
-out float v_one_plus_z;
-out float v_amplification;
-out float v_keep;
 
 void drop() {
     v_keep = 0.0;
@@ -161,10 +185,9 @@ void main() {
     v_one_plus_z = one_plus_z;
     v_amplification = amplification;
     v_keep = 1.0;
-    vec2 target_size = u_size + 2.0 * u_pad;
-    gl_Position = vec4(2.0 * (vec2(pixel.x, u_size.y - pixel.y) + u_pad) / target_size - 1.0, 0.0, 1.0);
-    gl_PointSize = 2.0 * (SPRITE_RADIUS_SIGMAS * v_sigma + 0.01);  // the square around the 3σ circle
+    place_point(pixel, v_sigma);
 }
+#endif
 
 #elif defined FRAGMENT_SHADER
 #include "constants.glsl"

@@ -419,6 +419,8 @@ class SceneRenderer:
         relviz.render.stars.star_sprites)."""
         if not view.scene.sky.stars:
             return star_module.StarSprites.empty()
+        if view.scene.camera.fov < PRECISE_BELOW_FOV_DEG:
+            return star_module.star_sprites(view, width, height)  # drawn as they are (_given_images_pass)
         self._upload_table(view)
         self.linear_target(width, height)[1].use()  # a bound framebuffer (none: GL_INVALID_FRAMEBUFFER_OPERATION)
         width_floats = 9
@@ -448,6 +450,8 @@ class SceneRenderer:
         rule), found here and drawn through an index buffer, so that the vertex stage runs for a few
         thousand stars instead of the whole list."""
         scene = view.scene
+        if scene.camera.fov < PRECISE_BELOW_FOV_DEG and not varyings:
+            return self._given_images_pass(view, width, height)
         observer = view.observer
         table = view.table
         program = self.program("stars.glsl", star_defines(scene, table is not None), varyings=varyings)
@@ -508,6 +512,26 @@ class SceneRenderer:
                     each(vao, len(vertices), first)
                     drawn.append((k, vertices))
             return drawn
+
+        return run
+
+    def _given_images_pass(self, view: View, width: int, height: int):
+        """``_star_pass`` of a view narrower than PRECISE_BELOW_FOV_DEG: the images of the float64
+        reference (relviz.render.stars.star_sprites; ~0.1 s at V 8) drawn as they are, since the
+        GPU's float32 chain misplaces them by ~2·10⁻⁶ rad (0.1 px in Fig. 10's 0.05° panels)."""
+        sprites = star_module.star_sprites(view, width, height)
+        program = self.program("stars.glsl", {**star_defines(view.scene, view.table is not None), "GIVEN_IMAGES": True})
+        program["u_size"] = (float(width), float(height))
+        program["u_pad"] = float(STAR_PAD)
+        data = np.column_stack([sprites.position, sprites.flux, sprites.sigma]).astype("f4")
+
+        def run(each):
+            if len(data):
+                buffer = self.ctx.buffer(data.tobytes())
+                vao = self.ctx.vertex_array(program, [(buffer, "2f 3f 1f", "in_center", "in_light", "in_sigma")])
+                each(vao, len(data), 0)
+                vao.release()
+                buffer.release()
 
         return run
 

@@ -137,3 +137,20 @@ def test_the_frame_draws_the_gpu_images_as_the_numpy_splat(make_renderer):
     assert gl.sum() == pytest.approx(numpy.sum(), rel=1e-4)
     close = np.isclose(gl, numpy, rtol=1e-4, atol=1e-6 * numpy.max())
     assert close.mean() > 0.999
+
+
+def test_views_narrower_than_a_degree_draw_the_float64_images(make_renderer):
+    """In Fig. 10's 0.05° panels a pixel is 1.8·10⁻⁶ rad, the float32 chain's own error: there the
+    frame draws the reference's images as they are, blob for blob the numpy splat."""
+    from relviz.figures.builders import figure_10
+
+    width, height = 160, 120
+    panel = figure_10((width, height)).panels[0]
+    view = View.from_scene(panel.scene.with_changes({"sky.background": "none",
+                                                     "render.exposure": panel.stars_exposure}))
+    sprites = stars.star_sprites(view, width, height)
+    assert len(sprites) > 10 and set(sprites.order) >= {2, 3}  # the ghost images of HD 49359 and others
+    gl = make_renderer(width, height).render_linear(view)
+    numpy = stars.splat_stars(sprites, width, height)
+    assert gl.sum() == pytest.approx(numpy.sum(), rel=1e-4)
+    assert np.isclose(gl, numpy, rtol=1e-3, atol=1e-6 * numpy.max()).mean() > 0.999
