@@ -168,6 +168,23 @@ def test_blackbody_rgb(gpu):
     assert out[:, :3] == pytest.approx(expected, rel=1e-4, abs=1e-6 * np.abs(expected).max())
 
 
+def test_display_encode(gpu):
+    """The display transform (colour.glsl, the frame's last step): exposure × gain, negatives
+    clipped, 1 − e^−x, sRGB — numpy_renderer.encode_display, 8-bit rounding aside."""
+    from relviz.render.numpy_renderer import encode_display
+    from relviz.render.sky_style import STYLE
+
+    rng = np.random.default_rng(11)
+    linear = 10 ** rng.uniform(-6, 2, (512, 3)) * rng.choice([-1.0, 1.0, 1.0, 1.0], (512, 3))
+    exposure = 0.7
+    scale = np.full((512, 1), exposure * STYLE.display_gain)
+    out = evaluate(gpu, "result = vec4(display_encode(a.rgb, a.w), 1.0);", np.hstack([linear, scale]))
+    expected = encode_display(linear, exposure).astype(int)
+    got = np.round(out[:, :3] * 255.0).astype(int)
+    assert np.abs(got - expected).max() <= 1 and (got == expected).mean() > 0.98
+    assert len(np.unique(expected)) > 100  # the whole range, dark to saturated
+
+
 def test_ray_energy(gpu):
     """E = 1 + √(2/r) cos ψ, rays.ray_constants' first constant, across r (inside the horizon too) and ψ."""
     rng = np.random.default_rng(5)
