@@ -3,7 +3,8 @@
 Speed, side by side in one run: the yardstick (a full-screen pass doing one mipmapped texture lookup
 per pixel), then a 1024×1024 frame with all effects and the stars to V = 8 and to V = 14 (the whole
 catalogue), the observer falling so that the deflection table is rebuilt every frame; median frame
-time and its parts, the CPU's share being everything before the GL calls.
+time and its parts, the CPU's share being everything before the GL calls; then lesson 09's movie
+exported at 320×240, and the window's frame rate while it plays (``relviz gui --measure-fps``).
 Accuracy: each way of finding the sky direction of the frame's rays — the exact elliptic
 evaluation (against 40-digit quadrature), tables of several sizes, the GL shader (float32), the
 naive RK4 integrator at several tolerances — compared with the exact evaluation, with its time;
@@ -206,6 +207,48 @@ def table_benchmark(radii=(1000.0, 30.0, 6.0, 3.0, 2.5, 2.0001, 2.0, 1.0, 1e-3),
     return rows
 
 
+MOVIE_LESSON, MOVIE_SIZE = "09_radial_plunge", (320, 240)  # issue 9: ≥ 15 frames per second here
+WINDOW_LESSON, WINDOW_STEP = "09_radial_plunge", 4
+
+
+def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOVIE_SIZE) -> dict:
+    """The lesson's movie exported as ``relviz lesson NAME --movie`` does it (one renderer and its
+    tables for all frames, ffmpeg encoding in its own process beside the rendering): frames written
+    per second, and how many distinct frames were rendered (a held frame is rendered once)."""
+    import io
+    import tempfile
+    from pathlib import Path
+
+    from relviz.lessons import load_lesson
+    from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_frames
+
+    lesson = load_lesson(lesson_name)
+    with tempfile.TemporaryDirectory() as folder:
+        written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
+    rendered = sum(len(step_frames(step, DEFAULT_FPS, HOLD_SECONDS)) for step in lesson.steps)
+    return {"lesson": lesson_name, "size": f"{size[0]}x{size[1]}", "frames_written": written,
+            "frames_rendered": rendered, "seconds": seconds, "frames_per_second": written / seconds}
+
+
+def window_benchmark(frames: int = 60) -> dict:
+    """``relviz gui --measure-fps`` in its own process: the window's frame rate while a lesson step
+    plays in an 800×600 view, as its report line says; where no display can show a window, why not."""
+    import os
+    import platform
+    import subprocess
+    import sys
+
+    if platform.system() == "Linux" and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return {"skipped": "no display to open the window on (run the bench under xvfb-run or on a desktop)"}
+    command = [sys.executable, "-m", "relviz", "gui", "--lesson", WINDOW_LESSON, "--step", str(WINDOW_STEP),
+               "--measure-fps", str(frames)]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    lines = [line for line in done.stdout.splitlines() if "fps" in line]
+    if done.returncode != 0 or not lines:
+        return {"skipped": (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]}
+    return {"command": " ".join(["relviz"] + command[3:]), "report": lines[-1]}
+
+
 def run_bench(width: int = 1024, height: int = 1024, frames: int = 15) -> dict:
     from relviz.render.gl import Renderer
 
@@ -219,6 +262,8 @@ def run_bench(width: int = 1024, height: int = 1024, frames: int = 15) -> dict:
         result["accuracy"] = sky_accuracy(renderer, view, width, height) + [star_accuracy(view, width, height)]
         result["renderer"] = renderer.device
     result["tables"] = table_benchmark()
+    result["movie"] = movie_benchmark()
+    result["window"] = window_benchmark()
     return result
 
 
@@ -236,6 +281,14 @@ def format_bench(result: dict) -> str:
     v8, v14 = result["frames"][-2:]
     lines.append(f"  V {v14['magnitude_limit']:g} / V {v8['magnitude_limit']:g} frame: "
                  f"{v14['frame_ms_median'] / v8['frame_ms_median']:.2f}x")
+    movie = result.get("movie")
+    if movie:
+        lines.append(f"  movie of {movie['lesson']} at {movie['size']}: {movie['frames_written']} frames "
+                     f"({movie['frames_rendered']} rendered, the others held) in {movie['seconds']:.1f} s, "
+                     f"{movie['frames_per_second']:.1f} frames/s")
+    window = result.get("window")
+    if window:
+        lines.append(f"  window: {window.get('report') or 'not measured: ' + window['skipped']}")
     lines.append("accuracy (sky directions in arcsec; star positions in pixels):")
     for row in result["accuracy"]:
         err = row.get("sky_arcsec") or row.get("position_px")

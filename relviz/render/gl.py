@@ -8,11 +8,11 @@ with a notice (``SceneRenderer.notices``) where the picture differs.
 
 Programs are described by data — a shader file and its #defines — and cached by that frozen key
 (STYLE.md: "variants by define"); ``#include "file"`` is resolved here and a ``#line`` directive keeps
-error messages pointing at the right file line. Frame = sky pass (linear light, float texture) +
-star images (additive: the GPU finds every image of every star from the star list and the tables,
-uploaded once per magnitude limit and per radius) into a float target of star light; then the sky
-pass, the frame's last: each pixel's light from the sky plus the star light under it, through the
-display transform (exposure, tone map, sRGB) into the target.
+error messages pointing at the right file line. A frame without stars is one pass: the sky, through
+the display transform (exposure, tone map, sRGB), into the target. With stars: the sky's linear
+light into a float target, the star images added there (the GPU finds every image of every star
+from the star list and the tables, uploaded once per magnitude limit and per radius; each image is
+a GL point), then the display pass.
 """
 
 from __future__ import annotations
