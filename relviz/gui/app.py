@@ -3,12 +3,22 @@
 
 from __future__ import annotations
 
+import os
 import platform
 import sys
 import time
 
-from PySide6.QtCore import QSize, QTimer
-from PySide6.QtGui import QColor, QFont, QOffscreenSurface, QOpenGLContext, QPalette, QSurfaceFormat
+from PySide6.QtCore import QPoint, QRect, QSize, QTimer
+from PySide6.QtGui import (
+    QColor,
+    QFont,
+    QOffscreenSurface,
+    QOpenGLContext,
+    QPainter,
+    QPalette,
+    QPixmap,
+    QSurfaceFormat,
+)
 from PySide6.QtWidgets import QApplication
 
 from relviz.gui.lesson_panel import shipped_lesson
@@ -54,6 +64,10 @@ def configure_opengl() -> None:
     surface.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
     surface.setSwapInterval(0)  # draw as fast as the frames come: no wait for the display's refresh
     QSurfaceFormat.setDefaultFormat(surface)
+    # Where the window system gives no vsync signal Qt delays each QWindow.requestUpdate by 5 ms (a
+    # third of the window's own work for a frame here); the view asks for a frame only when the
+    # scene changed, so it needs no such throttle.
+    os.environ.setdefault("QT_QPA_UPDATE_IDLE_TIME", "0")
 
 
 def opengl_problem() -> str:
@@ -116,6 +130,17 @@ def when_full_frame(window, callback) -> None:
     window.viewport.frame_drawn.connect(on_frame)
 
 
+def window_image(window) -> QPixmap:
+    """The window as shown: its widgets, and the view (a native window, which ``QWidget.grab``
+    leaves out) drawn now and painted at its place."""
+    image = window.grab()
+    view = window.viewport
+    painter = QPainter(image)
+    painter.drawImage(QRect(view.mapTo(window, QPoint(0, 0)), view.size()), view.grabFramebuffer())
+    painter.end()
+    return image
+
+
 def fit_view(window, width: int, height: int) -> None:
     """Resize the window so that its view is width × height (logical pixels)."""
     app = QApplication.instance()
@@ -159,6 +184,18 @@ def measure_frame_rate(window, frames: int, report) -> bool:
     window.viewport.frame_drawn.connect(on_frame)
     play()
     return True
+
+
+def frame_rate_report(window, rate: float, drawn) -> str:
+    """The line ``--measure-fps`` prints: the rate, the view's and the window's sizes, and what the
+    frames drew (their mean drawing time and resolution, the stars' magnitude limit)."""
+    paint = sum(frame.milliseconds for frame in drawn) / len(drawn)
+    scale = sum(frame.scale for frame in drawn) / len(drawn)
+    limits = sorted({frame.star_limit for frame in drawn if frame.star_limit is not None})
+    stars = "stars to V " + ", ".join(f"{limit:g}" for limit in limits) if limits else "no stars"
+    return (f"{len(drawn)} frames of a {window.viewport.width()}×{window.viewport.height()} view in a "
+            f"{window.width()}×{window.height()} window while the scene moves: {rate:.1f} fps (drawing the "
+            f"view: {paint:.0f} ms a frame on average, at {scale:.0%} resolution, {stars})")
 
 
 def lesson_problem(name: str, step: int | None) -> str:
@@ -227,7 +264,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
         def save() -> None:
             try:
                 with atomic_file(screenshot) as temporary:
-                    if not window.grab().save(str(temporary)):
+                    if not window_image(window).save(str(temporary)):
                         raise OSError(f"cannot write {screenshot}")
             except OSError as error:
                 fail(f"--screenshot: {error}")
@@ -240,11 +277,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
         when_full_frame(window, save)
     elif measure_fps is not None:
         def report(rate: float, drawn) -> None:
-            paint = sum(frame.milliseconds for frame in drawn) / len(drawn)
-            scale = sum(frame.scale for frame in drawn) / len(drawn)
-            print(f"{measure_fps} frames of a {window.viewport.width()}×{window.viewport.height()} view "
-                  f"in a {window.width()}×{window.height()} window while the scene moves: {rate:.1f} fps "
-                  f"(drawing the view: {paint:.0f} ms a frame on average, at {scale:.0%} resolution)")
+            print(frame_rate_report(window, rate, drawn))
             app.quit()
 
         def measure() -> None:

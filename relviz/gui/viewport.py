@@ -1,12 +1,21 @@
-"""The live view: the scene drawn by the same SceneRenderer as headless renders, in a QOpenGLWidget.
+"""The live view: the scene drawn by the same SceneRenderer as headless renders, in a native OpenGL
+window (a QOpenGLWindow inside the Viewport widget, through ``QWidget.createWindowContainer``).
+
+A QOpenGLWidget draws into a framebuffer that Qt then composes with the whole window's widgets on
+every frame: on software OpenGL (llvmpipe) an 800×600 view that only clears costs 5–12 ms a frame
+that way, growing with the window's size, against 0.7 ms in a native window. The native window
+stacks over the widgets, so what is shown over the view (the presentation's caption, the blank
+screen) is painted by the view itself (``set_overlay``), and ``QWidget.grab`` does not see the view:
+``grabFramebuffer`` draws and reads it.
 
 Mouse: drag to look around (the sky follows the cursor; yaw about the view's up axis, then pitch,
 clamped at ±90°, so the horizon never rolls), wheel to zoom (the field of view). Keys: H at the hole,
 F forward, B backward, A away, S sideways (again: the other side). While the scene keeps changing
-(dragging, playing) frames are drawn at preview quality — one sample per pixel, the brightest stars
-only, and, where the machine cannot draw that in ``PREVIEW_BUDGET_MS``, at a lower resolution that
-is scaled up (down to ``MIN_PREVIEW_SCALE``, adapted frame by frame, as 3D editors do while the view
-moves) — and the scene's own quality follows once it has been still for ``REFINE_DELAY_MS``.
+(dragging, playing) frames are drawn at preview quality — one sample per pixel, the scene's own
+stars, at full resolution as long as a frame takes at most ``PREVIEW_BUDGET_MS``; only where the
+machine is slower, at a lower resolution that is scaled up (down to ``MIN_PREVIEW_SCALE``, adapted
+frame by frame, as 3D editors do while the view moves) — and the scene's own quality follows once it
+has been still for ``REFINE_DELAY_MS``.
 """
 
 from __future__ import annotations
@@ -16,9 +25,10 @@ from dataclasses import dataclass
 
 import moderngl
 import numpy as np
-from PySide6.QtCore import QPointF, Qt, QTimer, Signal
-from PySide6.QtGui import QAction, QKeyEvent, QKeySequence, QMouseEvent, QWheelEvent
-from PySide6.QtOpenGLWidgets import QOpenGLWidget
+from PySide6.QtCore import QPoint, QPointF, Qt, QTimer, Signal
+from PySide6.QtGui import QAction, QColor, QImage, QKeyEvent, QKeySequence, QMouseEvent, QPainter, QWheelEvent
+from PySide6.QtOpenGL import QOpenGLPaintDevice, QOpenGLWindow
+from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from relviz.gui.model import SceneModel, one_line
 from relviz.gui.readout import RayReadout, probe_pixel
@@ -28,8 +38,7 @@ from relviz.scene import Scene, SceneError
 from relviz.view import View
 
 REFINE_DELAY_MS = 250
-PREVIEW_STAR_MAGNITUDE_LIMIT = 5.0
-PREVIEW_BUDGET_MS = 25.0  # with the window's own 20-35 ms a frame (software GL), about 15 frames per second
+PREVIEW_BUDGET_MS = 60.0  # full resolution down to 15 frames a second: 1000/15 ms less the window's own ≈ 7 ms
 MIN_PREVIEW_SCALE = 0.5
 ZOOM_PER_WHEEL_STEP = 1.15
 MIN_FOV = 1.0
@@ -39,11 +48,13 @@ SIDE_LOOKS = ("right", "left")
 
 
 def preview_scene(scene: Scene) -> Scene:
-    """The scene at preview quality: one sample per pixel and stars down to the preview limit."""
-    return scene.with_changes({
-        "render.supersample": 1,
-        "sky.star_magnitude_limit": min(scene.sky.star_magnitude_limit, PREVIEW_STAR_MAGNITUDE_LIMIT),
-    })
+    """The scene at preview quality: one sample per pixel (its stars as they are)."""
+    return scene if scene.render.supersample == 1 else scene.with_changes({"render.supersample": 1})
+
+
+def star_limit(scene: Scene) -> float | None:
+    """The faintest V magnitude of the stars a scene draws; None without stars."""
+    return scene.sky.star_magnitude_limit if scene.sky.stars else None
 
 
 def wrap_degrees(angle: float) -> float:
@@ -61,13 +72,14 @@ def adapted_scale(scale: float, milliseconds: float) -> float:
 @dataclass(frozen=True)
 class Frame:
     """What one paint drew: its size in device pixels, whether at full quality, at what resolution
-    scale, and its time."""
+    scale, with the stars to what magnitude (None: no stars), and its time."""
 
     width: int
     height: int
     full_quality: bool
     milliseconds: float
     scale: float = 1.0
+    star_limit: float | None = None
 
 
 class Upscaler:
@@ -98,7 +110,39 @@ class Upscaler:
         self.renderer.draw_fullscreen(program)
 
 
-class Viewport(QOpenGLWidget):
+class _Surface(QOpenGLWindow):
+    """The native OpenGL window inside a Viewport: its OpenGL calls and its input go to the Viewport."""
+
+    def __init__(self, viewport: Viewport):
+        super().__init__()
+        self.viewport = viewport
+
+    def initializeGL(self) -> None:
+        self.viewport.initializeGL()
+
+    def paintGL(self) -> None:
+        self.viewport.paintGL()
+
+    def resizeGL(self, width: int, height: int) -> None:
+        self.viewport.resizeGL(width, height)
+
+    def mousePressEvent(self, event: QMouseEvent) -> None:
+        self.viewport.mousePressEvent(event)
+
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
+        self.viewport.mouseReleaseEvent(event)
+
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
+        self.viewport.mouseMoveEvent(event)
+
+    def wheelEvent(self, event: QWheelEvent) -> None:
+        self.viewport.wheelEvent(event)
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:
+        self.viewport.keyPressEvent(event)
+
+
+class Viewport(QWidget):
     """Draws the model's view; ``ray_probed`` reports the ray under the cursor after each move.
 
     ``look_actions`` carry the keys (window-wide shortcuts; the window lists them in its menu).
@@ -114,15 +158,23 @@ class Viewport(QOpenGLWidget):
         super().__init__(parent)
         self.model = model
         self.setMinimumSize(160, 120)
+        self.surface = _Surface(self)  # the native window that shows the view (and takes its input)
+        container = QWidget.createWindowContainer(self.surface, self)
+        container.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(container)
+        self.setFocusProxy(container)  # focus on the view goes to its window (its keys, above)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.setMouseTracking(True)
-        self.setCursor(Qt.CursorShape.OpenHandCursor)
+        self._set_cursor(Qt.CursorShape.OpenHandCursor)
         self._ctx: moderngl.Context | None = None
         self._renderer: SceneRenderer | None = None
         self._upscaler: Upscaler | None = None
         self._notices_shown = 0  # how many of the renderer's notices gl_notice has announced
         self._preview = False
         self._draw_failure = ""
+        self._caption: tuple[QPoint, QImage] | None = None
+        self._blank = False
         self.preview_scale = 1.0
         self._drag_start: tuple[QPointF, float, float] | None = None
         self._cursor = None  # last probed point (logical pixels)
@@ -141,6 +193,10 @@ class Viewport(QOpenGLWidget):
         self.addAction(action)
         self.look_actions.append(action)
 
+    def _set_cursor(self, shape: Qt.CursorShape) -> None:
+        self.setCursor(shape)
+        self.surface.setCursor(shape)  # the native window shows its own
+
     # -- drawing ---------------------------------------------------------------------------
     def initializeGL(self) -> None:
         try:
@@ -155,6 +211,22 @@ class Viewport(QOpenGLWidget):
     def gl_started(self) -> bool:
         """Whether initializeGL has run and made a renderer."""
         return self._renderer is not None
+
+    def update(self) -> None:
+        """Draw a new frame soon (the native window's update)."""
+        self.surface.update()
+
+    def makeCurrent(self) -> None:
+        self.surface.makeCurrent()
+
+    def doneCurrent(self) -> None:
+        self.surface.doneCurrent()
+
+    def set_overlay(self, caption: tuple[QPoint, QImage] | None, blank: bool) -> None:
+        """What the view paints over the scene: a caption image at a point (logical pixels), or
+        nothing; and, when ``blank``, black over everything."""
+        self._caption, self._blank = caption, blank
+        self.update()
 
     def paintGL(self) -> None:
         """Draw a frame; never raises (Qt would call it again each frame): a failure is announced
@@ -176,7 +248,7 @@ class Viewport(QOpenGLWidget):
         preview = self._preview
         view = View.from_scene(preview_scene(self.model.scene)) if preview else self.model.view
         width, height = self.device_size()
-        target = self._ctx.detect_framebuffer(self.defaultFramebufferObject())
+        target = self._window_framebuffer(width, height)
         scale = self.preview_scale if preview else 1.0
         if scale < 1.0:
             small = self._upscaler.target(max(2, round(width * scale)), max(2, round(height * scale)))
@@ -184,13 +256,53 @@ class Viewport(QOpenGLWidget):
             self._upscaler.present(target)
         else:
             self._renderer.draw(view, width, height, target)
+        self._paint_overlay(target)
         milliseconds = 1e3 * (time.perf_counter() - start)
         for notice in self._renderer.notices[self._notices_shown:]:
             self.gl_notice.emit(notice)
         self._notices_shown = len(self._renderer.notices)
         if preview:
             self.preview_scale = adapted_scale(scale, milliseconds)
-        self.frame_drawn.emit(Frame(width, height, not preview, milliseconds, scale))
+        self.frame_drawn.emit(Frame(width, height, not preview, milliseconds, scale, star_limit(view.scene)))
+
+    def _window_framebuffer(self, width: int, height: int) -> moderngl.Framebuffer:
+        """The native window's framebuffer, its viewport the whole window (moderngl would keep the
+        one it found current, which Qt does not set for a QOpenGLWindow)."""
+        framebuffer = self._ctx.detect_framebuffer(self.surface.defaultFramebufferObject())
+        framebuffer.viewport = (0, 0, width, height)
+        return framebuffer
+
+    def _paint_overlay(self, target: moderngl.Framebuffer) -> None:
+        """The overlay over the frame in ``target``, with a QPainter of the window's size now (the
+        window's own paint device keeps the size of Qt's last paint, stale after a resize)."""
+        if self._caption is None and not self._blank:
+            return
+        target.use()
+        device = QOpenGLPaintDevice(*target.viewport[2:])
+        device.setDevicePixelRatio(self.devicePixelRatioF())
+        painter = QPainter(device)
+        try:
+            if self._caption is not None:
+                painter.drawImage(*self._caption)
+            if self._blank:
+                painter.fillRect(0, 0, self.width(), self.height(), QColor("black"))
+        finally:
+            painter.end()
+
+    def grabFramebuffer(self) -> QImage:
+        """The view drawn now (the current scene and quality, with its overlay) and read back."""
+        if self._renderer is None:
+            raise RuntimeError("the view has no OpenGL context")
+        self.makeCurrent()
+        try:
+            self.paintGL()
+            width, height = self.device_size()
+            pixels = read_rgb(self._window_framebuffer(width, height), width, height)
+        finally:
+            self.doneCurrent()
+        image = QImage(pixels.data, width, height, 3 * width, QImage.Format.Format_RGB888).copy()
+        image.setDevicePixelRatio(self.devicePixelRatioF())
+        return image
 
     def device_size(self) -> tuple[int, int]:
         """The drawing size in device pixels (the widget's size times its device pixel ratio)."""
@@ -237,12 +349,12 @@ class Viewport(QOpenGLWidget):
         if event.button() == Qt.MouseButton.LeftButton:
             camera = self.model.scene.camera
             self._drag_start = (event.position(), camera.yaw, camera.pitch)
-            self.setCursor(Qt.CursorShape.ClosedHandCursor)
+            self._set_cursor(Qt.CursorShape.ClosedHandCursor)
 
     def mouseReleaseEvent(self, event: QMouseEvent) -> None:
         if event.button() == Qt.MouseButton.LeftButton:
             self._drag_start = None
-            self.setCursor(Qt.CursorShape.OpenHandCursor)
+            self._set_cursor(Qt.CursorShape.OpenHandCursor)
 
     def mouseMoveEvent(self, event: QMouseEvent) -> None:
         if self._drag_start is not None:

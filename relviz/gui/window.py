@@ -165,6 +165,10 @@ class ViewArea(QWidget):
                                        width, max(1, height)))
         self.caption.raise_()
         self.blank.raise_()
+        # the view is a native window over these widgets: it paints what they would show over it
+        caption = (self.caption.pos() - view.topLeft(), self.caption.grab().toImage()) \
+            if not self.caption.isHidden() else None
+        self.viewport.set_overlay(caption, not self.blank.isHidden())
 
     def resizeEvent(self, event) -> None:
         super().resizeEvent(event)

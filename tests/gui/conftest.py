@@ -14,7 +14,7 @@ import pytest
 HAS_DISPLAY = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 OFFSCREEN = os.environ.get("QT_QPA_PLATFORM", "") in ("offscreen", "minimal")
 SKIP_REASON = ("the GUI tests need a display (run them under xvfb-run -a -s '-screen 0 1920x1080x24')"
-               if not HAS_DISPLAY else "QOpenGLWidget does not draw with QT_QPA_PLATFORM=offscreen")
+               if not HAS_DISPLAY else "the view's OpenGL window does not draw with QT_QPA_PLATFORM=offscreen")
 
 if HAS_DISPLAY and not OFFSCREEN:
     from relviz.gui.app import configure_opengl
@@ -79,10 +79,15 @@ def destroy_now(widget) -> None:
 
 
 def grab_view(viewport) -> np.ndarray:
-    """The view as drawn now: (H, W, 3) uint8 from the widget's framebuffer."""
+    """The view as drawn now: (H, W, 3) uint8 from the view's framebuffer."""
+    return image_array(viewport.grabFramebuffer())
+
+
+def image_array(image) -> np.ndarray:
+    """A QImage as an (H, W, 3) uint8 array."""
     from PySide6.QtGui import QImage
 
-    image = viewport.grabFramebuffer().convertToFormat(QImage.Format.Format_RGB888)
+    image = image.convertToFormat(QImage.Format.Format_RGB888)
     width, height = image.width(), image.height()
     data = np.frombuffer(image.constBits(), dtype=np.uint8, count=image.bytesPerLine() * height)
     return data.reshape(height, image.bytesPerLine())[:, : width * 3].reshape(height, width, 3).copy()
@@ -98,6 +103,11 @@ def central_patch(image: np.ndarray, fraction: float = 0.05) -> np.ndarray:
 @pytest.fixture
 def grab():
     return grab_view
+
+
+@pytest.fixture
+def as_array():
+    return image_array
 
 
 @pytest.fixture

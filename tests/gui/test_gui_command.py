@@ -1,5 +1,7 @@
-"""`relviz` opens the window; `relviz gui --screenshot` saves the real window and exits."""
+"""`relviz` opens the window; `relviz gui --screenshot` saves the real window and exits;
+`--measure-fps` plays the step and reports."""
 
+import re
 import subprocess
 import sys
 
@@ -50,3 +52,34 @@ def test_the_window_opens_within_the_screen():
     assert opening_size(QSize(1024, 740)) == (1024, 740)
     assert opening_size(QSize(3840, 2160)) == OPENING_SIZE
     assert opening_size(QSize(1920, 700)) == (OPENING_SIZE[0], 700)
+
+
+def test_measure_fps_plays_the_step_and_says_what_the_frames_drew():
+    """Issue 9: the moving frames draw the scene's own stars (lesson 09: to V 8; the preview used to
+    cut them to V 5), and the report says so beside the rate, the drawing time and the resolution."""
+    done = subprocess.run([sys.executable, "-m", "relviz", "gui", "--lesson", "09_radial_plunge", "--step", "4",
+                           "--measure-fps", "3"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    found = re.fullmatch(r"3 frames of a 800×600 view in a \d+×\d+ window while the scene moves: [\d.]+ fps "
+                         r"\(drawing the view: \d+ ms a frame on average, at \d+% resolution, stars to V 8\)",
+                         done.stdout.strip())
+    assert found, done.stdout
+
+
+def test_the_screenshot_paints_the_view_where_the_window_shows_it(qtbot, window, grab, as_array):
+    """The view is a native OpenGL window, which QWidget.grab leaves out (its place comes back as
+    the bare widget): the window's image paints the view in, the same pixels as its framebuffer."""
+    from PySide6.QtCore import QPoint
+
+    from relviz.gui.app import window_image
+
+    view = window.viewport
+    frames = []
+    view.frame_drawn.connect(frames.append)
+    view.update()
+    qtbot.waitUntil(lambda: bool(frames) and frames[-1].full_quality, timeout=30000)  # not a scaled preview
+    corner = view.mapTo(window, QPoint(0, 0))
+    place = np.s_[corner.y(): corner.y() + view.height(), corner.x(): corner.x() + view.width()]
+    drawn = grab(view).astype(int)
+    assert np.abs(as_array(window_image(window).toImage())[place] - drawn).max() == 0
+    assert np.abs(as_array(window.grab().toImage())[place] - drawn).mean() > 20

@@ -91,6 +91,25 @@ def test_b_blanks_the_screen_while_presenting_and_looks_backward_otherwise(qtbot
     assert window.model.scene.camera.look == "backward" and not blank.isVisible()
 
 
+def test_the_view_paints_the_caption_and_the_blank_screen_over_itself(qtbot, lesson_window, grab):
+    """The view is a native window, over every widget: the caption and the blank screen, widgets
+    under it, are painted by the view itself (the caption's white text at its place, then black)."""
+    window = lesson_window
+    window.present_action.trigger()
+    caption = window.view_area.caption
+    qtbot.waitUntil(lambda: caption.isVisible() and coverage(window) >= 0.85, timeout=5000)
+    image = grab(window.viewport).astype(int)
+    top_left = caption.geometry().topLeft() - window.viewport.geometry().topLeft()
+    inside = image[top_left.y(): top_left.y() + caption.height(), top_left.x(): top_left.x() + caption.width()]
+    above = image[: top_left.y()]
+    white = lambda pixels: float((pixels.min(axis=2) > 200).mean())  # noqa: E731
+    assert white(inside) > 0.01 > white(above)  # the text, and none of it where there is no caption
+    press(qtbot, window, Qt.Key.Key_B)
+    assert grab(window.viewport).max() == 0
+    press(qtbot, window, Qt.Key.Key_B)
+    assert grab(window.viewport).max() > 100
+
+
 def test_present_screenshot_is_the_view_with_its_caption(tmp_path):
     out = tmp_path / "present.png"
     done = subprocess.run([sys.executable, "-m", "relviz", "gui", "--lesson", LESSON, "--step", "2", "--present",

@@ -102,6 +102,8 @@ def test_resizing_redraws_at_the_new_size(qtbot, window, grab):
                     timeout=30000)
     image = grab(window.viewport)
     assert image.shape[1] == window.viewport.device_size()[0] and image.max() > 100
+    edges = np.concatenate([image[0], image[-1], image[:, 0], image[:, -1]])  # the sky all round the hole
+    assert (edges.max(axis=1) > 0).all()  # drawn over the whole new size, not the old one
 
 
 def test_preview_resolution_follows_the_time_budget():
@@ -122,3 +124,38 @@ def test_a_scaled_preview_is_the_same_view_coarser(qtbot, window, grab):
     preview = grab(window.viewport).astype(float)
     assert frames[0].scale == 0.5 and not frames[0].full_quality
     assert preview.shape == full.shape and 0.0 < np.abs(preview - full).mean() < 12.0
+
+
+def test_the_native_view_window_takes_the_drag_and_the_look_keys(qtbot, window):
+    """The view is a native OpenGL window inside the Viewport widget: the mouse and the keys reach
+    that window from the window system, not the widget, and must move the camera all the same."""
+    surface = window.viewport.surface
+    window.model.update({"observer.motion": "circular", "observer.r": 8.0})
+    fov, width = window.model.scene.camera.fov, window.viewport.width()
+    qtbot.mousePress(surface, Qt.MouseButton.LeftButton, pos=QPoint(100, 100))
+    qtbot.mouseMove(surface, QPoint(140, 100))
+    qtbot.mouseRelease(surface, Qt.MouseButton.LeftButton, pos=QPoint(140, 100))
+    assert window.model.scene.camera.yaw == pytest.approx(-40 * fov / width)
+    window.activateWindow()
+    window.viewport.setFocus()
+    qtbot.waitUntil(lambda: QApplication.focusWindow() is surface, timeout=5000)
+    for key, look in ((Qt.Key.Key_F, "forward"), (Qt.Key.Key_S, "right"), (Qt.Key.Key_H, "hole")):
+        qtbot.keyClick(surface, key)
+        assert (window.model.scene.camera.look, window.model.scene.camera.yaw) == (look, 0.0)
+
+
+def test_the_preview_draws_the_scenes_own_stars_at_one_sample(qtbot, window):
+    """Issue 9: the moving preview cut the stars to V 5; it keeps the scene's own stars now and only
+    drops the supersampling (the resolution drops only on a machine too slow for the budget)."""
+    from relviz.gui.viewport import preview_scene
+
+    window.model.update({"sky.stars": True, "sky.star_magnitude_limit": 7.5, "render.supersample": 3})
+    preview = preview_scene(window.model.scene)
+    assert (preview.sky.stars, preview.sky.star_magnitude_limit, preview.render.supersample) == (True, 7.5, 1)
+    frames = []
+    window.viewport.frame_drawn.connect(frames.append)
+    window.model.set("camera.yaw", 5.0)
+    qtbot.waitUntil(lambda: bool(frames) and frames[-1].full_quality, timeout=60000)
+    assert not frames[0].full_quality and frames[0].star_limit == 7.5 == frames[-1].star_limit
+    window.model.set("sky.stars", False)
+    qtbot.waitUntil(lambda: frames[-1].star_limit is None, timeout=60000)
