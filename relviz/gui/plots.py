@@ -64,6 +64,7 @@ class DeflectionPlot(pg.PlotWidget):
         super().__init__(parent)
         self.model = model
         self._shown = None  # the (table, extension) drawn
+        self._legend_origins = None  # the branches the legend names
         item = self.getPlotItem()
         item.setLabel("bottom", HOLE_AXIS_LABEL)
         item.setLabel("left", "sky azimuth φ∞ (°)")
@@ -93,17 +94,22 @@ class DeflectionPlot(pg.PlotWidget):
         if (table, extension) == self._shown and table is not None:
             return
         self._shown = (table, extension)
-        self.legend.clear()
-        self.legend.addItem(self.straight, self.straight.name())
         drawn = [branch for branch in (table.branches if table is not None else ())
                  if branch.origin == SKY or extension == "maximal"]  # a collapse has no region III
+        origins = [branch.origin for branch in drawn]
+        if origins != self._legend_origins:  # rebuilt only when it changes (it costs 3 ms a frame)
+            self._legend_origins = origins
+            self.legend.clear()
+            self.legend.addItem(self.straight, self.straight.name())
+            for origin, curve in self.curves.items():
+                if origin in origins:
+                    self.legend.addItem(curve, curve.name())
         for origin, curve in self.curves.items():
             branch = next((b for b in drawn if b.origin == origin), None)
             if branch is None:
                 curve.setData([], [])
             else:
                 curve.setData(np.degrees(branch.psi_of_x(branch.x)), np.degrees(branch.phi))
-                self.legend.addItem(curve, curve.name())
         for index, line in enumerate(self.edges):
             line.setVisible(index < len(drawn))
             if index < len(drawn):
