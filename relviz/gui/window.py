@@ -52,6 +52,7 @@ from relviz.scene import Scene, SceneError
 MESSAGE_MS = 10000
 FRAME_RATE_WINDOW_S = 2.0
 MIN_FRAMES_FOR_RATE = 5
+FRAME_LINE_INTERVAL_S = 0.25
 WIDE_WINDOW = 1600  # from this width the panels take both sides of the view
 SIDE_FRACTION, SIDE_MIN, SIDE_MAX = 0.33, 330, 440  # a column of panels: a third of the width
 CAPTION_MARGIN = 24
@@ -222,6 +223,7 @@ class MainWindow(QMainWindow):
         self._message_timer = QTimer(self, singleShot=True, interval=MESSAGE_MS)
         self._message_timer.timeout.connect(self.message.clear)
         self._frame_rate = FrameRate()
+        self._frame_line_shown = float("-inf")
         self._build_menus()
 
         self.viewport.ray_probed.connect(self._show_ray)
@@ -494,7 +496,13 @@ class MainWindow(QMainWindow):
         self.plots.deflection.mark_ray(readout)
 
     def _show_frame(self, frame: Frame) -> None:
-        rate = self._frame_rate.add(time.perf_counter())
+        """The frame's size, quality, time and the frame rate in the status bar, at most every
+        FRAME_LINE_INTERVAL_S while the view moves (more is unreadable, and each costs a repaint)."""
+        now = time.perf_counter()
+        rate = self._frame_rate.add(now)
+        if not frame.full_quality and now - self._frame_line_shown < FRAME_LINE_INTERVAL_S:
+            return
+        self._frame_line_shown = now
         quality = "full quality" if frame.full_quality else f"preview at {frame.scale:.0%} resolution"
         text = f"{frame.width}×{frame.height}  {quality}  {frame.milliseconds:.0f} ms"
         self.frame_rate_label.setText(text if rate is None else f"{text}  {rate:.1f} fps")

@@ -322,3 +322,21 @@ def test_paint_never_raises_and_says_why_once(qtbot, window, monkeypatch):
     monkeypatch.undo()
     window.viewport.update()
     qtbot.waitUntil(lambda: bool(frames), timeout=60000)
+
+
+def test_the_status_bar_frame_line_follows_the_moving_view_at_a_readable_pace(window, monkeypatch):
+    """While the view moves the frame line changes at most every FRAME_LINE_INTERVAL_S (each change
+    repaints the status bar); a full-quality frame, the one that stays, is always shown."""
+    from relviz.gui.viewport import Frame
+
+    monkeypatch.setattr("relviz.gui.window.FRAME_LINE_INTERVAL_S", 3600.0)
+    line, frame_drawn = window.frame_rate_label, window.viewport.frame_drawn
+    frame_drawn.emit(Frame(300, 200, True, 50.0))
+    assert line.text().startswith("300×200  full quality  50 ms")
+    frame_drawn.emit(Frame(300, 200, False, 30.0, 0.5))
+    assert line.text().startswith("300×200  full quality  50 ms")
+    frame_drawn.emit(Frame(300, 200, True, 40.0))
+    assert line.text().startswith("300×200  full quality  40 ms")
+    monkeypatch.setattr("relviz.gui.window.FRAME_LINE_INTERVAL_S", 0.0)
+    frame_drawn.emit(Frame(300, 200, False, 30.0, 0.5))
+    assert line.text().startswith("300×200  preview at 50% resolution  30 ms")
