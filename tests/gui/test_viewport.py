@@ -126,7 +126,7 @@ def test_a_scaled_preview_is_the_same_view_coarser(qtbot, window, grab):
     assert preview.shape == full.shape and 0.0 < np.abs(preview - full).mean() < 12.0
 
 
-def test_the_native_view_window_takes_the_drag_and_the_look_keys(qtbot, window):
+def test_the_native_view_window_takes_the_drag_the_wheel_and_the_look_keys(qtbot, window):
     """The view is a native OpenGL window inside the Viewport widget: the mouse and the keys reach
     that window from the window system, not the widget, and must move the camera all the same."""
     surface = window.viewport.surface
@@ -136,6 +136,8 @@ def test_the_native_view_window_takes_the_drag_and_the_look_keys(qtbot, window):
     qtbot.mouseMove(surface, QPoint(140, 100))
     qtbot.mouseRelease(surface, Qt.MouseButton.LeftButton, pos=QPoint(140, 100))
     assert window.model.scene.camera.yaw == pytest.approx(-40 * fov / width)
+    wheel(surface, 2)
+    assert window.model.scene.camera.fov == pytest.approx(fov / 1.15 ** 2)
     window.activateWindow()
     window.viewport.setFocus()
     qtbot.waitUntil(lambda: QApplication.focusWindow() is surface, timeout=5000)
