@@ -41,42 +41,47 @@ def bench_scene(magnitude_limit: float = 8.0) -> Scene:
     })
 
 
-def baseline_benchmark(renderer, frames: int = 15) -> float:
-    """Median time (ms) of the yardstick frame: shaders/baseline.glsl (one trilinear lookup per pixel
-    in the Milky Way's mipmapped texture) into the renderer's target, then the same read-back."""
+def baseline_benchmark(renderer, frames: int = 15) -> tuple[float, float]:
+    """Median wall time and median CPU time of all the process's threads (ms) of the yardstick frame:
+    shaders/baseline.glsl (one trilinear lookup per pixel in the Milky Way's mipmapped texture) into
+    the renderer's target, then the same read-back."""
     from relviz.render.gl import read_rgb
 
-    times = []
+    times, work = [], []
     with renderer.ctx:
         sr = renderer.scene_renderer
         program = sr.program("baseline.glsl", {})
         texture = sr._milky_way_texture()
         for _ in range(frames + 1):
-            start = time.perf_counter()
+            start, work_start = time.perf_counter(), time.process_time()
             renderer._fbo.use()
             texture.use(0)
             program["u_texture"] = 0
             sr.draw_fullscreen(program)
             read_rgb(renderer._fbo, renderer.width, renderer.height)
             times.append(1e3 * (time.perf_counter() - start))
-    return statistics.median(times[1:])  # the first compiles
+            work.append(1e3 * (time.process_time() - work_start))
+    return statistics.median(times[1:]), statistics.median(work[1:])  # the first compiles
 
 
 def frame_benchmark(renderer, scene: Scene, frames: int = 15) -> dict:
     """Median frame time and its parts while the observer falls (a new r, so a new table, each frame).
     cpu_ms: everything before the GL calls — the scene change, the view (observer, axes), the table,
-    the uniforms — as this thread's CPU time (on a loaded machine wall time adds others' time slices)."""
+    the uniforms — as this thread's CPU time (on a loaded machine wall time adds others' time slices);
+    work_ms: the CPU time of all the process's threads for the whole frame (a software rasteriser's
+    threads included: on a shared machine the steadier measure of what a frame costs)."""
     tau_end = 0.25 * scene.trajectory().tau_max
     renderer.render(scene)  # compile the programs, load the textures and the star list
-    parts = {"frame": [], "cpu": [], "table": [], "gl": [], "readback": []}
+    parts = {"frame": [], "work": [], "cpu": [], "table": [], "gl": [], "readback": []}
     sprites_drawn = []
     for tau in np.linspace(0.0, tau_end, frames):
-        start, cpu_start = time.perf_counter(), time.thread_time()
+        start, cpu_start, work_start = time.perf_counter(), time.thread_time(), time.process_time()
         view = View.from_scene(scene.with_changes({"observer.tau": float(tau)}))
         view.observer, view.camera_basis, view.to_sky  # noqa: B018 - the view's CPU work, timed here
         view_ms = 1e3 * (time.thread_time() - cpu_start)
         renderer.render_view(view)
         parts["frame"].append(1e3 * (time.perf_counter() - start))
+        parts["work"].append(1e3 * (time.process_time() - work_start))
         t = renderer.last_times
         parts["cpu"].append(view_ms + t.cpu_ms)
         parts["table"].append(t.table_ms)
@@ -87,6 +92,7 @@ def frame_benchmark(renderer, scene: Scene, frames: int = 15) -> dict:
 
     return {
         "frame_ms_median": statistics.median(parts["frame"]),
+        "work_ms_median": statistics.median(parts["work"]),
         "cpu_ms": statistics.median(parts["cpu"]),
         "table_ms": statistics.median(parts["table"]),
         "gl_ms": statistics.median(parts["gl"]),
@@ -230,9 +236,11 @@ def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOV
             "frames_rendered": rendered, "seconds": seconds, "frames_per_second": written / seconds}
 
 
-def window_benchmark(frames: int = 60) -> dict:
+def window_benchmark(frames: int = 60, full_resolution: bool = True) -> dict:
     """``relviz gui --measure-fps`` in its own process: the window's frame rate while a lesson step
-    plays in an 800×600 view, as its report line says; where no display can show a window, why not."""
+    plays in an 800×600 view, as its report line says (``full_resolution``: at 100 % resolution,
+    else as shipped, the preview lowering it where frames take longer than its budget); where no
+    display can show a window, why not."""
     import os
     import platform
     import subprocess
@@ -241,7 +249,7 @@ def window_benchmark(frames: int = 60) -> dict:
     if platform.system() == "Linux" and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         return {"skipped": "no display to open the window on (run the bench under xvfb-run or on a desktop)"}
     command = [sys.executable, "-m", "relviz", "gui", "--lesson", WINDOW_LESSON, "--step", str(WINDOW_STEP),
-               "--measure-fps", str(frames)]
+               "--measure-fps", str(frames)] + ["--full-resolution"] * full_resolution
     done = subprocess.run(command, capture_output=True, text=True, timeout=600)
     lines = [line for line in done.stdout.splitlines() if "fps" in line]
     if done.returncode != 0 or not lines:
@@ -256,39 +264,41 @@ def run_bench(width: int = 1024, height: int = 1024, frames: int = 15) -> dict:
     with Renderer(width, height) as renderer:
         baseline = baseline_benchmark(renderer, frames)
         scenes = [bench_scene(8.0).with_changes({"sky.stars": False}), bench_scene(8.0), bench_scene(14.0)]
-        result = {"size": f"{width}x{height}", "baseline_ms_median": baseline,
+        result = {"size": f"{width}x{height}", "baseline_ms_median": baseline[0], "baseline_work_ms_median": baseline[1],
                   "frames": [frame_benchmark(renderer, s, frames) for s in scenes]}
         view = View.from_scene(scene)
         result["accuracy"] = sky_accuracy(renderer, view, width, height) + [star_accuracy(view, width, height)]
         result["renderer"] = renderer.device
     result["tables"] = table_benchmark()
     result["movie"] = movie_benchmark()
-    result["window"] = window_benchmark()
+    result["window"] = [window_benchmark(full_resolution=True), window_benchmark(full_resolution=False)]
     return result
 
 
 def format_bench(result: dict) -> str:
-    baseline = result["baseline_ms_median"]
+    baseline, baseline_work = result["baseline_ms_median"], result["baseline_work_ms_median"]
     lines = [f"frames {result['size']} on {result['renderer']}, falling (table rebuilt every frame), all "
-             f"effects, Milky Way, 1 sample per pixel; medians in ms, ratios to the yardstick of this run:",
-             f"  one mipmapped lookup per pixel (yardstick)   frame {baseline:.1f}"]
+             f"effects, Milky Way, 1 sample per pixel; medians in ms, ratios to the yardstick of this run "
+             f"(work: the CPU time of all threads, the rasteriser's too):",
+             f"  one mipmapped lookup per pixel (yardstick)   frame {baseline:.1f}   work {baseline_work:.1f}"]
     for row in result["frames"]:
         what = (f"stars to V {row['magnitude_limit']:g} ({row['stars_in_catalogue']} stars, "
                 f"{row['star_images_drawn_median']} images)" if row["stars"] else "no stars (the sky pass alone)")
         lines.append(f"  {what}   frame {row['frame_ms_median']:.1f} "
-                     f"({row['frame_ms_median'] / baseline:.2f}x)   cpu {row['cpu_ms']:.2f} (table "
+                     f"({row['frame_ms_median'] / baseline:.2f}x)   work {row['work_ms_median']:.1f} "
+                     f"({row['work_ms_median'] / baseline_work:.2f}x)   cpu {row['cpu_ms']:.2f} (table "
                      f"{row['table_ms']:.2f})   gl {row['gl_ms']:.1f}   readback {row['readback_ms']:.1f}")
     v8, v14 = result["frames"][-2:]
     lines.append(f"  V {v14['magnitude_limit']:g} / V {v8['magnitude_limit']:g} frame: "
-                 f"{v14['frame_ms_median'] / v8['frame_ms_median']:.2f}x")
+                 f"{v14['frame_ms_median'] / v8['frame_ms_median']:.2f}x, work "
+                 f"{v14['work_ms_median'] / v8['work_ms_median']:.2f}x")
     movie = result.get("movie")
     if movie:
         lines.append(f"  movie of {movie['lesson']} at {movie['size']}: {movie['frames_written']} frames "
                      f"({movie['frames_rendered']} rendered, the others held) in {movie['seconds']:.1f} s, "
                      f"{movie['frames_per_second']:.1f} frames/s")
-    window = result.get("window")
-    if window:
-        lines.append(f"  window: {window.get('report') or 'not measured: ' + window['skipped']}")
+    for window, how in zip(result.get("window", []), ("at full resolution", "as shipped (adaptive preview)")):
+        lines.append(f"  window, {how}: {window.get('report') or 'not measured: ' + window['skipped']}")
     lines.append("accuracy (sky directions in arcsec; star positions in pixels):")
     for row in result["accuracy"]:
         err = row.get("sky_arcsec") or row.get("position_px")

@@ -106,7 +106,7 @@ def _gui(args) -> int:
     if args.scene:
         _check_readable_file(args.scene)
     return run(args.scene, lesson=args.lesson, step=args.step, size=args.size, screenshot=args.screenshot,
-               measure_fps=args.measure_fps, present=args.present)
+               measure_fps=args.measure_fps, present=args.present, full_resolution=args.full_resolution)
 
 
 def _panel(args) -> int:
@@ -248,6 +248,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="save a PNG of the whole window once the view has drawn a full frame, and quit")
     p.add_argument("--measure-fps", type=_count(100_000), metavar="FRAMES",
                    help="play the step with an 800x600 view, print its frame rate over FRAMES frames, and quit")
+    p.add_argument("--full-resolution", action="store_true",
+                   help="while the view moves, keep its full resolution even where the machine cannot draw "
+                        "15 frames a second (sharper, slower)")
     p.add_argument("--present", action="store_true",
                    help="present: the view full screen (or at --size) with the step's caption; PageDown/PageUp, "
                         "arrows and Space step, C caption, B blank, Esc leaves")

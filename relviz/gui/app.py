@@ -221,12 +221,13 @@ def opening_size(available) -> tuple[int, int]:
 
 def run(scene_path: str | None = None, lesson: str | None = None, step: int | None = None,
         size: tuple[int, int] | None = None, screenshot: str | None = None,
-        measure_fps: int | None = None, present: bool = False) -> int:
+        measure_fps: int | None = None, present: bool = False, full_resolution: bool = False) -> int:
     """Open the window on a scene file, or a lesson step (``step`` counts from 1; default: the
     default lesson's default step); with ``present``, in the presentation mode (full screen, or at
     ``size`` when one is given, as a projector of that size would show it); with ``screenshot``,
     save the window once its view has drawn a full frame and quit; with ``measure_fps``, print the
-    live view's frame rate and quit."""
+    live view's frame rate and quit; with ``full_resolution``, the moving view never lowers its
+    resolution (sharper, and slower where the machine cannot draw 15 frames a second)."""
     name = lesson or DEFAULT_LESSON
     problem = "" if scene_path is not None else lesson_problem(name, step)
     if problem:
@@ -240,6 +241,8 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
     from relviz.gui.window import MainWindow
 
     window = MainWindow()
+    if full_resolution:
+        window.viewport.lowest_preview_scale = 1.0
     if scene_path is not None:
         if not window.open_scene(scene_path):
             print(f"relviz gui: error: {window.message.text()}", file=sys.stderr)

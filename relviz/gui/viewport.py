@@ -62,11 +62,11 @@ def wrap_degrees(angle: float) -> float:
     return (angle + 180.0) % 360.0 - 180.0
 
 
-def adapted_scale(scale: float, milliseconds: float) -> float:
+def adapted_scale(scale: float, milliseconds: float, lowest: float = MIN_PREVIEW_SCALE) -> float:
     """The next preview resolution scale after a preview frame took ``milliseconds`` at ``scale``:
-    the pixel count follows the budget, halfway in logarithm (no oscillation), within bounds."""
+    the pixel count follows the budget, halfway in logarithm (no oscillation), within [lowest, 1]."""
     wanted = scale * (PREVIEW_BUDGET_MS / max(milliseconds, 1e-3)) ** 0.5
-    return float(np.clip((scale * wanted) ** 0.5, MIN_PREVIEW_SCALE, 1.0))
+    return float(np.clip((scale * wanted) ** 0.5, lowest, 1.0))
 
 
 @dataclass(frozen=True)
@@ -176,6 +176,7 @@ class Viewport(QWidget):
         self._caption: tuple[QPoint, QImage] | None = None
         self._blank = False
         self.preview_scale = 1.0
+        self.lowest_preview_scale = MIN_PREVIEW_SCALE  # 1: the moving view keeps its full resolution
         self._drag_start: tuple[QPointF, float, float] | None = None
         self._cursor = None  # last probed point (logical pixels)
         self._refine = QTimer(self, singleShot=True, interval=REFINE_DELAY_MS)
@@ -262,7 +263,7 @@ class Viewport(QWidget):
             self.gl_notice.emit(notice)
         self._notices_shown = len(self._renderer.notices)
         if preview:
-            self.preview_scale = adapted_scale(scale, milliseconds)
+            self.preview_scale = adapted_scale(scale, milliseconds, self.lowest_preview_scale)
         self.frame_drawn.emit(Frame(width, height, not preview, milliseconds, scale, star_limit(view.scene)))
 
     def _window_framebuffer(self, width: int, height: int) -> moderngl.Framebuffer:

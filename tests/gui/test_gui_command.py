@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from relviz import cli
@@ -17,9 +18,10 @@ def test_no_command_and_gui_both_open_the_window(monkeypatch):
     assert cli.main([]) == 0
     assert cli.main(["gui", "--lesson", "02_light_bending", "--step", "2", "--size", "900x600"]) == 0
     assert calls[0] == ((None,), {"lesson": None, "step": None, "size": None, "screenshot": None,
-                                  "measure_fps": None, "present": False})
+                                  "measure_fps": None, "present": False, "full_resolution": False})
     assert calls[1][1]["lesson"] == "02_light_bending" and calls[1][1]["step"] == 2
     assert calls[1][1]["size"] == (900, 600)
+    assert cli.main(["gui", "--full-resolution"]) == 0 and calls[2][1]["full_resolution"] is True
 
 
 def test_bad_lesson_or_step_is_an_error_naming_the_option(capsys):
@@ -54,16 +56,22 @@ def test_the_window_opens_within_the_screen():
     assert opening_size(QSize(1920, 700)) == (OPENING_SIZE[0], 700)
 
 
-def test_measure_fps_plays_the_step_and_says_what_the_frames_drew():
+@pytest.mark.parametrize("full_resolution", [False, True])
+def test_measure_fps_plays_the_step_and_says_what_the_frames_drew(full_resolution):
     """Issue 9: the moving frames draw the scene's own stars (lesson 09: to V 8; the preview used to
-    cut them to V 5), and the report says so beside the rate, the drawing time and the resolution."""
+    cut them to V 5), and the report says so beside the rate, the drawing time and the resolution;
+    with --full-resolution every frame is drawn at 100 % (this machine draws the plunge in more than
+    the preview's budget, so the view would otherwise lower it)."""
     done = subprocess.run([sys.executable, "-m", "relviz", "gui", "--lesson", "09_radial_plunge", "--step", "4",
-                           "--measure-fps", "3"], capture_output=True, text=True, timeout=300)
+                           "--measure-fps", "8"] + ["--full-resolution"] * full_resolution,
+                          capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    found = re.fullmatch(r"3 frames of a 800×600 view in a \d+×\d+ window while the scene moves: [\d.]+ fps "
-                         r"\(drawing the view: \d+ ms a frame on average, at \d+% resolution, stars to V 8\)",
+    found = re.fullmatch(r"8 frames of a 800×600 view in a \d+×\d+ window while the scene moves: [\d.]+ fps "
+                         r"\(drawing the view: \d+ ms a frame on average, at (\d+)% resolution, stars to V 8\)",
                          done.stdout.strip())
     assert found, done.stdout
+    if full_resolution:
+        assert found.group(1) == "100"
 
 
 def test_the_screenshot_paints_the_view_where_the_window_shows_it(qtbot, window, grab, as_array):
