@@ -328,7 +328,7 @@ class SceneRenderer:
             order = np.argsort(-stars.flux, kind="stable")
             data = np.column_stack([stars.directions, stars.flux, stars.temperature])[order].astype("f4")
             self._stars = _StarList(magnitude_limit, self.ctx.buffer(data.tobytes()), order,
-                                    data[:, :3].copy(), stars.flux[order])
+                                    data[:, :3].copy(), data[:, 3].copy())
         return self._stars
 
     def _milky_way_texture(self):
@@ -489,10 +489,10 @@ class SceneRenderer:
 
         draws, candidates, offset = [], [], 0  # per order: (vertex array, star-list vertices, first index)
         if np.any(bounds > 0.0):
-            sin_phi_star = np.sqrt(np.maximum(1.0 - (stars.directions @ view.to_sky[:, 0]) ** 2, 0.0))
+            cos_phi_star = stars.directions @ view.to_sky[:, 0].astype("f4")  # e_r on the sky
         for bound in bounds:
             if bound > 0.0:
-                vertices = star_module.order_candidates(stars.flux, sin_phi_star, bound)
+                vertices = star_module.order_candidates(stars.flux, cos_phi_star, bound)
                 draws.append((candidate_stars, vertices, offset))
                 candidates.append(vertices)
                 offset += len(vertices)
@@ -585,7 +585,7 @@ class SceneRenderer:
 @dataclass(frozen=True)
 class _StarList:
     """The uploaded star list: its vertex buffer and, per vertex, its drawn_stars index, J2000
-    direction (float32, as the GPU has it) and bolometric flux."""
+    direction and bolometric flux (float32, as the GPU has them)."""
 
     magnitude_limit: float
     buffer: moderngl.Buffer

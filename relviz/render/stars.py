@@ -49,6 +49,8 @@ OFF_SCREEN_MARGIN = SIGMA_MAX  # px: images centred farther off the screen are d
 BOUND_MARGIN = 2.0  # the bound STAR_GAIN · flux · (γ(1 + v))⁴ on an image's light is doubled
 BAND_SAMPLES = 65  # rays across an order's band where sin ψ / (dφ∞/dψ) is sampled (ends excluded) ...
 BAND_PEAK_MARGIN = 1.5  # ... and the sampled maximum raised by half for a peak between the samples
+CANDIDATE_SLACK = 1e-6  # on sin² φ★ in order_candidates: a float32 direction's rounding (a star kept
+# in excess costs one vertex; its images still meet FAINTEST or are dropped)
 
 
 @dataclass(frozen=True)
@@ -184,7 +186,7 @@ def _images_in_free_fall_frame(view: View, stars, local: np.ndarray, width: int)
     faintest = FAINTEST / view.scene.render.exposure
     n_p, index, order = [], [], []
     for k, reach in enumerate(order_bounds(view, image_orders(view, width))):
-        candidates = order_candidates(stars.flux, np.abs(np.sin(phi_star)), reach)
+        candidates = order_candidates(stars.flux, local[:, 0], reach)  # local: unit vectors, x = cos φ★
         psi = branch.look_angles(image_azimuth(phi_star[candidates], k))
         ok = np.isfinite(psi)
         candidates, psi = candidates[ok], psi[ok]
@@ -230,12 +232,14 @@ def order_bounds(view: View, orders: int) -> np.ndarray:
     return bounds
 
 
-def order_candidates(flux: np.ndarray, sin_phi_star: np.ndarray, reach: float) -> np.ndarray:
+def order_candidates(flux: np.ndarray, cos_phi_star: np.ndarray, reach: float) -> np.ndarray:
     """Indices of the stars that can have a visible image of the order whose bound is ``reach``
-    (order_bounds: F B_k > |sin φ★|; every star where B_k = 0)."""
+    (order_bounds: F B_k > |sin φ★|, as (F B_k)² > 1 − cos² φ★ − CANDIDATE_SLACK); every star where
+    B_k = 0. Float32 arrays (the GPU's star list) are compared in float32."""
     if reach <= 0.0:
         return np.arange(len(flux))
-    return np.flatnonzero(flux * reach > sin_phi_star)
+    bound = flux * flux.dtype.type(reach)
+    return np.flatnonzero(bound * bound > flux.dtype.type(1.0 - CANDIDATE_SLACK) - cos_phi_star * cos_phi_star)
 
 
 def splat_stars(sprites: StarSprites, width: int, height: int) -> np.ndarray:
