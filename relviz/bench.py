@@ -226,12 +226,12 @@ def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOV
     from pathlib import Path
 
     from relviz.lessons import load_lesson
-    from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_frames
+    from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_schedule
 
     lesson = load_lesson(lesson_name)
     with tempfile.TemporaryDirectory() as folder:
         written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
-    rendered = sum(len(step_frames(step, DEFAULT_FPS, HOLD_SECONDS)) for step in lesson.steps)
+    rendered = sum(len(step_schedule(step, DEFAULT_FPS, HOLD_SECONDS)) for step in lesson.steps)
     return {"lesson": lesson_name, "size": f"{size[0]}x{size[1]}", "frames_written": written,
             "frames_rendered": rendered, "seconds": seconds, "frames_per_second": written / seconds}
 

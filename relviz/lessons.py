@@ -88,16 +88,20 @@ class Step:
             return copy.deepcopy(self.scene)
         return self.scene.with_changes({self.animation.key: self.animation.value_at(t)})
 
-    def frames(self, fps: float) -> Iterator[Scene]:
-        """The step sampled at ``fps`` frames per second, both ends included (one frame if still)."""
+    def frame_times(self, fps: float) -> list[float]:
+        """Seconds into the step of its frames at ``fps`` frames per second, both ends included
+        ([0] if still)."""
         if _finite(fps) is None or fps <= 0:
             raise ValueError(f"fps: must be a positive number (got {fps!r})")
         if self.animation is None:
-            yield self.scene_at(0.0)
-            return
+            return [0.0]
         intervals = max(1, math.ceil(self.animation.seconds * fps - 1e-9))
-        for index in range(intervals + 1):
-            yield self.scene_at(self.animation.seconds * index / intervals)
+        return [self.animation.seconds * index / intervals for index in range(intervals + 1)]
+
+    def frames(self, fps: float) -> Iterator[Scene]:
+        """The step sampled at ``fps`` frames per second, both ends included (one frame if still)."""
+        for t in self.frame_times(fps):
+            yield self.scene_at(t)
 
 
 @dataclass(frozen=True)

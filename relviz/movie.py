@@ -66,18 +66,23 @@ def check_hold(hold: float) -> float:
     return float(hold)
 
 
-def step_frames(step: Step, fps: float, hold: float = HOLD_SECONDS) -> list[tuple[Scene, int]]:
-    """The step's distinct scenes, each with how many movie frames it lasts: a still step
-    STILL_SECONDS; an animated one its frames, the first held ``hold`` seconds more."""
+def step_schedule(step: Step, fps: float, hold: float = HOLD_SECONDS) -> list[tuple[float, int]]:
+    """The step's distinct frames as (seconds into the step, how many movie frames it lasts): a
+    still step STILL_SECONDS; an animated one its frames, the first held ``hold`` seconds more."""
+    times = step.frame_times(fps)
     if step.animation is None:
-        return [(step.scene_at(0.0), max(1, round(STILL_SECONDS * fps)))]
-    scenes = list(step.frames(fps))
-    return [(scenes[0], 1 + round(hold * fps))] + [(scene, 1) for scene in scenes[1:]]
+        return [(times[0], max(1, round(STILL_SECONDS * fps)))]
+    return [(times[0], 1 + round(hold * fps))] + [(t, 1) for t in times[1:]]
+
+
+def step_frames(step: Step, fps: float, hold: float = HOLD_SECONDS) -> list[tuple[Scene, int]]:
+    """The step's distinct scenes, each with how many movie frames it lasts (step_schedule)."""
+    return [(step.scene_at(t), repeat) for t, repeat in step_schedule(step, fps, hold)]
 
 
 def frame_count(lesson: Lesson, step_numbers: Sequence[int], fps: float, hold: float = HOLD_SECONDS) -> int:
-    """Movie frames of those steps at fps."""
-    return sum(repeat for number in step_numbers for _scene, repeat in step_frames(lesson.steps[number - 1], fps, hold))
+    """Movie frames of those steps at fps (counted without building their scenes)."""
+    return sum(repeat for number in step_numbers for _t, repeat in step_schedule(lesson.steps[number - 1], fps, hold))
 
 
 def step_caption(lesson: Lesson, number: int) -> str:
