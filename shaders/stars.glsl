@@ -4,7 +4,7 @@
 // → ψ by the table's inverse → n_P → the observer's sky by the inverse aberration → the pixel, then
 // 1 + z and f as relviz.physics.optics.trace finds them along that ray, the flux
 // F = 10^(−0.4 m_bol) f (1 + z)^−4, T★/(1 + z), and the blob's width (blob_sigma). Each kept image
-// is one GL point whose square holds its 3σ circle, drawn into the star-light target, which is
+// is one GL point whose square holds its 3σ circle, added to the sky's linear light in a target
 // padded by u_pad pixels on every side so that an image centred just off the screen still reaches
 // it (GL drops a point whose centre is outside the viewport); images too faint or off the screen
 // get v_keep = 0 and a position outside the clip volume. Fragment stage: the blob,
@@ -16,7 +16,7 @@
 
 #if defined VERTEX_SHADER
 uniform vec2 u_size;
-uniform float u_pad;           // the star-light target's margin (pixels) on every side
+uniform float u_pad;           // the linear target's margin (pixels) on every side
 
 flat out vec2 v_center;   // pixels from the top-left corner
 flat out vec3 v_flux;     // linear sRGB, integrated over the blob

@@ -364,7 +364,8 @@ class SceneRenderer:
         put = _uniform_setter(sky)
         self._set_view_uniforms(put, view, width, height)
         put("u_origin", (float(STAR_PAD), float(STAR_PAD)) if padded else (0.0, 0.0))
-        put("u_display_scale", float(scene.render.exposure * STYLE.display_gain))
+        display_scale = float(scene.render.exposure * STYLE.display_gain)
+        put("u_display_scale", display_scale)
         star_pass = self._star_pass(view, width, height) if scene.sky.stars else None
         setup_done, cpu_done = time.perf_counter(), time.thread_time()
         self.ctx.disable(moderngl.BLEND)
@@ -385,7 +386,7 @@ class SceneRenderer:
                 light.use(0)
                 display["u_linear"] = 0
                 display["u_pad"] = STAR_PAD
-                display["u_display_scale"] = float(scene.render.exposure * STYLE.display_gain)
+                display["u_display_scale"] = display_scale
                 self.draw_fullscreen(display)
         else:
             target.use()
