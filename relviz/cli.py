@@ -294,8 +294,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--divided", action="store_true",
                    help="open with the view divided (D): without the effect switched on last, and with it")
     p.add_argument("--labels", action="store_true", help="open with the labels on (L)")
-    p.add_argument("--language", default="en", metavar="LANG",
-                   help="the lessons' language: en, or fr for lessons 00-03 (the window's own words stay English)")
+    p.add_argument("--language", default=None, metavar="LANG",
+                   help="the window's and the lessons' language: en, or fr (the window and lessons 00-03; "
+                        "default: the system's language where relviz has it, else en)")
     p.set_defaults(run=_gui)
 
     p = commands.add_parser("panel", help="an effect panel: the view with the effects added one at a time")

@@ -21,6 +21,7 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import QApplication
 
+from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
 from relviz.lessons import DEFAULT_LESSON, DEFAULT_STEP, LessonError, languages, lesson_names
 from relviz.outputs import atomic_file
@@ -222,22 +223,28 @@ def opening_size(available) -> tuple[int, int]:
 def run(scene_path: str | None = None, lesson: str | None = None, step: int | None = None,
         size: tuple[int, int] | None = None, screenshot: str | None = None,
         measure_fps: int | None = None, present: bool = False, full_resolution: bool = False,
-        divided: bool = False, labels: bool = False, language: str = "en") -> int:
+        divided: bool = False, labels: bool = False, language: str | None = None) -> int:
     """Open the window on a scene file, or a lesson step (``step`` counts from 1; default: the
     default lesson's default step); with ``present``, in the presentation mode (full screen, or at
     ``size`` when one is given, as a projector of that size would show it); with ``screenshot``,
     save the window once its view has drawn a full frame and quit; with ``measure_fps``, print the
     live view's frame rate and quit; with ``full_resolution``, the moving view never lowers its
     resolution (sharper, and slower where the machine cannot draw 15 frames a second); with
-    ``divided`` and ``labels``, as if D and L had been pressed."""
+    ``divided`` and ``labels``, as if D and L had been pressed; in ``language`` (the window's words and
+    the lessons'; default: the system's where relviz has it, else English)."""
     name = lesson or DEFAULT_LESSON
     problem = "" if scene_path is not None else lesson_problem(name, step)
-    if language not in languages():
-        problem = f"--language: no lessons in {language!r}; there are: {', '.join(languages())}"
+    spoken = sorted(set(languages()) | set(window_languages()))
+    if language is not None and language not in spoken:
+        problem = f"--language: relviz has no {language!r}; it has: {', '.join(spoken)}"
     if problem:
         print(f"relviz gui: error: {problem}", file=sys.stderr)
         return 2
     app = application()
+    language = language or system_language(spoken)
+    problem = install_translators(app, language) if language in window_languages() else ""
+    if problem:
+        print(f"relviz gui: warning: {problem}; the window stays in English", file=sys.stderr)
     problem = opengl_problem()
     if problem:
         print(f"relviz gui: error: {problem}", file=sys.stderr)
@@ -253,7 +260,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
             return 2
     else:
         window.lesson_panel.ask_predictions = not (screenshot or present)  # a picture of the step as it is
-        window.lesson_panel.set_language(language)
+        window.lesson_panel.set_language(language if language in languages() else "en")
         window.lesson_panel.show_lesson(name, DEFAULT_STEP if step is None else step - 1)
     failures: list[str] = []
 
