@@ -9,10 +9,11 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
 from PySide6.QtGui import QBrush, QColor, QPen
 from PySide6.QtWidgets import QGraphicsEllipseItem, QTabWidget
 
+from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.gui.player import tau_span
 from relviz.gui.readout import RayReadout
@@ -30,7 +31,7 @@ OTHER_SKY_PEN = pg.mkPen("#f0a35e", width=2)
 REFERENCE_PEN = pg.mkPen("#8a8f99", width=1, style=Qt.PenStyle.DashLine)
 MARK_PEN = pg.mkPen("#ffd24a", width=1.5)
 MARK_BRUSH = pg.mkBrush("#ffd24a")
-HOLE_AXIS_LABEL = "look angle ψ (°), 180 = at the hole"
+HOLE_AXIS_LABEL = QT_TRANSLATE_NOOP("DeflectionPlot", "look angle ψ (°), 180 = at the hole")
 
 
 @functools.lru_cache(maxsize=8)
@@ -51,10 +52,10 @@ def _mark() -> pg.ScatterPlotItem:
 def deflection_title(view) -> str:
     """What the deflection plot shows for this view, in words that are true of its spacetime."""
     if view.observer.flat:
-        return "Flat spacetime: φ∞ = ψ"
+        return translate("DeflectionPlot", "Flat spacetime: φ∞ = ψ")
     if view.table is None:
-        return "Light bending off: φ∞ = ψ"
-    return f"Deflection at r = {view.observer.r:.4g} M"  # paper Fig. 1
+        return translate("DeflectionPlot", "Light bending off: φ∞ = ψ")
+    return translate("DeflectionPlot", "Deflection at r = {r} M").format(r=number(view.observer.r, ".4g"))  # Fig. 1
 
 
 class DeflectionPlot(pg.PlotWidget):
@@ -66,15 +67,15 @@ class DeflectionPlot(pg.PlotWidget):
         self._shown = None  # the (table, extension) drawn
         self._legend_origins = None  # the branches the legend names
         item = self.getPlotItem()
-        item.setLabel("bottom", HOLE_AXIS_LABEL)
-        item.setLabel("left", "sky azimuth φ∞ (°)")
+        item.setLabel("bottom", translate("DeflectionPlot", HOLE_AXIS_LABEL))
+        item.setLabel("left", self.tr("sky azimuth φ∞ (°)"))
         item.showGrid(x=True, y=True, alpha=0.25)
         item.getAxis("left").setTicks([[(k * 180.0, f"{k * 180}") for k in range(6)]])
         item.getAxis("bottom").setTicks([[(a, f"{a}") for a in range(0, 181, 30)]])
         self.legend = item.addLegend(offset=(10, 10))
-        self.straight = item.plot([0.0, 180.0], [0.0, 180.0], pen=REFERENCE_PEN, name="straight rays: φ∞ = ψ")
-        self.curves = {SKY: item.plot(pen=OUR_SKY_PEN, name="from our sky"),
-                       OTHER_SKY: item.plot(pen=OTHER_SKY_PEN, name="from the other universe")}
+        self.straight = item.plot([0.0, 180.0], [0.0, 180.0], pen=REFERENCE_PEN, name=self.tr("straight rays: φ∞ = ψ"))
+        self.curves = {SKY: item.plot(pen=OUR_SKY_PEN, name=self.tr("from our sky")),
+                       OTHER_SKY: item.plot(pen=OTHER_SKY_PEN, name=self.tr("from the other universe"))}
         self.edges = [pg.InfiniteLine(angle=90, pen=REFERENCE_PEN) for _ in range(2)]
         self.cursor_line = pg.InfiniteLine(angle=90, pen=MARK_PEN)
         self.cursor_point = _mark()
@@ -89,7 +90,8 @@ class DeflectionPlot(pg.PlotWidget):
         view = self.model.view
         table = view.table
         self.setTitle(deflection_title(view))
-        self.getPlotItem().setLabel("bottom", "look angle ψ (°)" if view.observer.flat else HOLE_AXIS_LABEL)
+        self.getPlotItem().setLabel("bottom", self.tr("look angle ψ (°)") if view.observer.flat
+                                    else translate("DeflectionPlot", HOLE_AXIS_LABEL))
         extension = view.scene.spacetime.extension
         if table is not None and self._shown is not None and table is self._shown[0] and extension == self._shown[1]:
             # (by identity: tables hold arrays, and an equal table rebuilt for the same r cannot be compared with ==)
@@ -170,7 +172,8 @@ class PotentialPlot(pg.PlotWidget):
         top = max(1.2, 1.15 * energy_squared, 1.1 * float(np.max(along)))
         bottom = min(0.0, float(np.min(along)) - 0.1 * top)
         self.getPlotItem().setRange(xRange=(0.0, r_max), yRange=(bottom, top), padding=0.02)
-        self.setTitle(f"Effective potential, L = {angular_momentum:.4g} M, E² = {energy_squared:.4g}")
+        self.setTitle(self.tr("Effective potential, L = {L} M, E² = {energy_squared}").format(
+            L=number(angular_momentum, ".4g"), energy_squared=number(energy_squared, ".4g")))
 
 
 class OrbitPlot(pg.PlotWidget):
@@ -209,7 +212,8 @@ class OrbitPlot(pg.PlotWidget):
         r = view.observer.r
         self.observer.setData([r * math.cos(phi)], [r * math.sin(phi)])
         region = view.state.region if view.state is not None else "I"
-        self.setTitle("Flat spacetime: no hole to orbit" if flat else f"Orbit seen from above (region {region} now)")
+        self.setTitle(self.tr("Flat spacetime: no hole to orbit") if flat
+                      else self.tr("Orbit seen from above (region {region} now)").format(region=region))
         track = orbit_track(self.model.scene)
         if track is self._track:
             return
@@ -233,9 +237,9 @@ class PlotsPanel(QTabWidget):
         self.deflection = DeflectionPlot(model)
         self.potential = PotentialPlot(model)
         self.orbit = OrbitPlot(model)
-        self.addTab(self.deflection, "Deflection φ∞(ψ)")
-        self.addTab(self.potential, "Potential")
-        self.addTab(self.orbit, "Orbit")
+        self.addTab(self.deflection, self.tr("Deflection φ∞(ψ)"))
+        self.addTab(self.potential, self.tr("Potential"))
+        self.addTab(self.orbit, self.tr("Orbit"))
         model.changed.connect(self.refresh)
         self.refresh()
 

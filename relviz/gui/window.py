@@ -19,7 +19,7 @@ import time
 from html import escape
 from pathlib import Path
 
-from PySide6.QtCore import QRect, Qt, QTimer
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QRect, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QApplication,
@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
 
 from relviz import __version__
 from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects
+from relviz.gui.i18n import number, translate
 from relviz.gui.lesson_panel import LessonPanel
 from relviz.gui.model import SceneModel, one_line
 from relviz.gui.observer_panel import CameraPanel, ObserverPanel
@@ -65,42 +66,64 @@ CAPTION_POINTS = (22.0, 17.0)  # the caption's title and text at text scale 1
 TEXT_SCALES = (0.7, 0.85, 1.0, 1.2, 1.45, 1.75, 2.1)  # Ctrl − / Ctrl + step through these
 PANEL_TEXT_STYLE = "QLabel#stepTitle, QLabel#lessonText {{ font-size: {points:.1f}pt; }}"
 PANEL_TEXT_POINTS = 14.0  # the lesson panel's text at scale 1 (app.STYLE_SHEET)
-# The view's keys, presenting or not: (what it does, keys, MainWindow method, argument)
-VIEW_KEYS = (("Play / pause the step's animation (proper time where it has none)", ("P",), "toggle_play", None),
-             *((f"{EFFECT_NAMES[name]} on / off", (str(number),), "toggle_effect", name)
-               for number, name in enumerate(EFFECT_ORDER, start=1)),
-             ("All effects off", ("0",), "all_effects_off", None),
-             ("Next effect", ("N",), "next_effect", None),
-             ("Divide the view: without / with the effect switched on last", ("D",), "toggle_divided", None),
-             ("Labels: names at each image, silhouette, Einstein ring, angle scale", ("L",), "toggle_labels", None),
-             ("Larger caption and panel text", ("Ctrl++", "Ctrl+="), "scale_text", 1),
-             ("Smaller caption and panel text", ("Ctrl+-",), "scale_text", -1),
-             ("Restart the step", ("R",), "restart_step", None))
-PRESENT_KEYS = (("Next step", ("PgDown", "Right", "Space"), "next_step"),
-                ("Previous step", ("PgUp", "Left"), "previous_step"),
-                ("Caption and effect strip on / off", ("C",), "toggle_caption"),
-                ("Blank screen", ("B",), "toggle_blank"),
-                ("Leave the presentation", ("Esc",), "leave_presenting"))
+# The view's keys, presenting or not: (what it does, keys, MainWindow method, argument); the words
+# are translated where shown (key_words), the keys are the same letters in every language
+VIEW_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Play / pause the step's animation (proper time where it has none)"),
+              ("P",), "toggle_play", None),
+             *((QT_TRANSLATE_NOOP("MainWindow", "{effect} on / off"), (str(position),), "toggle_effect", name)
+               for position, name in enumerate(EFFECT_ORDER, start=1)),
+             (QT_TRANSLATE_NOOP("MainWindow", "All effects off"), ("0",), "all_effects_off", None),
+             (QT_TRANSLATE_NOOP("MainWindow", "Next effect"), ("N",), "next_effect", None),
+             (QT_TRANSLATE_NOOP("MainWindow", "Divide the view: without / with the effect switched on last"), ("D",),
+              "toggle_divided", None),
+             (QT_TRANSLATE_NOOP("MainWindow", "Labels: names at each image, silhouette, Einstein ring, angle scale"),
+              ("L",), "toggle_labels", None),
+             (QT_TRANSLATE_NOOP("MainWindow", "Larger caption and panel text"), ("Ctrl++", "Ctrl+="), "scale_text", 1),
+             (QT_TRANSLATE_NOOP("MainWindow", "Smaller caption and panel text"), ("Ctrl+-",), "scale_text", -1),
+             (QT_TRANSLATE_NOOP("MainWindow", "Restart the step"), ("R",), "restart_step", None))
+PRESENT_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Next step"), ("PgDown", "Right", "Space"), "next_step"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Previous step"), ("PgUp", "Left"), "previous_step"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Caption and effect strip on / off"), ("C",), "toggle_caption"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Blank screen"), ("B",), "toggle_blank"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Leave the presentation"), ("Esc",), "leave_presenting"))
 BLANK_KEY = "B"  # looks backward, except while presenting, where it blanks the screen
-WINDOW_KEYS = (("Play / pause proper time (while presenting: the next step)", ("Space",)),
-               ("Hide / show the panels", ("F9",)), ("Present", ("F5",)),
-               ("Presenter's notes: the step's full text in a window", ("Ctrl+N",)))  # for Help
+WINDOW_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Play / pause proper time (while presenting: the next step)"),
+                ("Space",)),
+               (QT_TRANSLATE_NOOP("MainWindow", "Hide / show the panels"), ("F9",)),
+               (QT_TRANSLATE_NOOP("MainWindow", "Present"), ("F5",)),
+               (QT_TRANSLATE_NOOP("MainWindow", "Presenter's notes: the step's full text in a window"),
+                ("Ctrl+N",)))  # for Help
+LOOK_SIDEWAYS = "Look sideways (again: the other side)"  # the viewport's S action (its context: Viewport)
+
+
+def effect_word(name: str) -> str:
+    """An effect's name (effects_panel.EFFECT_NAMES) in the window's language."""
+    return translate("EffectsPanel", EFFECT_NAMES[name])
+
+
+def key_words(text: str, argument=None) -> str:
+    """A key table's words in the window's language; an effect's key names the effect."""
+    words = translate("MainWindow", text)
+    return words.format(effect=effect_word(argument)) if argument in EFFECT_NAMES else words
 
 
 def keys_help() -> str:
     """Help ▸ Mouse and keys: the mouse, the look keys, the view's keys and the presenting keys, from
-    the tables the window's shortcuts are made of."""
+    the tables the window's shortcuts are made of, in the window's language."""
     def rows(entries) -> str:
         return "".join(f"<tr><td><b>{' / '.join(escape(key) for key in keys)}</b></td><td>{escape(text)}</td></tr>"
                        for text, keys in entries)
 
-    looks = [(text, (key,)) for key, text, _look in LOOK_SHORTCUTS] + [("Look sideways (again: the other side)", ("S",))]
-    return (f"<p><b>Mouse</b>: drag the view to look around; the wheel zooms (field of view). The line under "
-            f"the view tells where the ray under the cursor comes from.</p><table>{rows(looks)}"
-            f"{rows(WINDOW_KEYS)}"
-            f"{rows((text, keys) for text, keys, _slot, _argument in VIEW_KEYS)}</table>"
-            f"<p><b>Presenting</b> (F5); the keys above still work, but B:</p>"
-            f"<table>{rows((text, keys) for text, keys, _slot in PRESENT_KEYS)}</table>")
+    looks = [(translate("Viewport", text), (key,)) for key, text, _look in LOOK_SHORTCUTS]
+    looks.append((translate("Viewport", LOOK_SIDEWAYS), ("S",)))
+    mouse = translate("MainWindow", "<b>Mouse</b>: drag the view to look around; the wheel zooms (field of view). "
+                                    "The line under the view tells where the ray under the cursor comes from.")
+    presenting = translate("MainWindow", "<b>Presenting</b> (F5); the keys above still work, but B:")
+    return (f"<p>{mouse}</p><table>{rows(looks)}"
+            f"{rows((key_words(text), keys) for text, keys in WINDOW_KEYS)}"
+            f"{rows((key_words(text, argument), keys) for text, keys, _slot, argument in VIEW_KEYS)}</table>"
+            f"<p>{presenting}</p>"
+            f"<table>{rows((key_words(text), keys) for text, keys, _slot in PRESENT_KEYS)}</table>")
 
 
 def read_scene(path: str | Path) -> Scene:
@@ -128,17 +151,19 @@ class PanelExportDialog(QDialog):
 
     def __init__(self, parent=None):
         super().__init__(parent)
-        self.setWindowTitle("Export effect panel")
+        self.setWindowTitle(self.tr("Export effect panel"))
         self.view_width, self.view_height, self.columns = QSpinBox(), QSpinBox(), QSpinBox()
         for box, low, high, value in ((self.view_width, 16, 4096, 480), (self.view_height, 16, 4096, 360),
                                       (self.columns, 1, 7, DEFAULT_COLUMNS)):
             box.setRange(low, high)
             box.setValue(value)
         form = QFormLayout(self)
-        form.addRow(QLabel("The view with the effects added one at a time, in teaching order."))
-        form.addRow("width of each view (px)", self.view_width)
-        form.addRow("height of each view (px)", self.view_height)
-        form.addRow("columns", self.columns)
+        explanation = QLabel(self.tr("The view with the effects added one at a time, in teaching order."))
+        explanation.setWordWrap(True)
+        form.addRow(explanation)
+        form.addRow(self.tr("width of each view (px)"), self.view_width)
+        form.addRow(self.tr("height of each view (px)"), self.view_height)
+        form.addRow(self.tr("columns"), self.columns)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel)
         buttons.accepted.connect(self.accept)
         buttons.rejected.connect(self.reject)
@@ -152,7 +177,7 @@ class PresenterNotes(QDialog):
 
     def __init__(self, parent=None):
         super().__init__(parent)
-        self.setWindowTitle("Presenter's notes")
+        self.setWindowTitle(self.tr("Presenter's notes"))
         self.setModal(False)
         self.title, self.text, self.teacher = QLabel(), QLabel(), QLabel()
         self.title.setObjectName("stepTitle")
@@ -171,12 +196,14 @@ class PresenterNotes(QDialog):
     def show_step(self, title: str, text: str, teacher: str = "") -> None:
         self.title.setText(title)
         self.text.setText(text)
-        self.teacher.setText(f"Teacher: {teacher}" if teacher else "")
+        self.teacher.setText(self.tr("Teacher: {note}").format(note=teacher) if teacher else "")
 
 
-def _dock(title: str, widget: QWidget, parent: QWidget, scrolling: bool = False) -> QDockWidget:
+def _dock(name: str, title: str, widget: QWidget, parent: QWidget, scrolling: bool = False) -> QDockWidget:
+    """A panel's dock: ``name`` (English, its object name: saved layouts and tests find it by it) and
+    ``title`` (in the window's language)."""
     dock = QDockWidget(title, parent)
-    dock.setObjectName(title)
+    dock.setObjectName(name)
     dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable
                      | QDockWidget.DockWidgetFeature.DockWidgetFloatable
                      | QDockWidget.DockWidgetFeature.DockWidgetClosable)
@@ -289,7 +316,7 @@ class MainWindow(QMainWindow):
         self.model = SceneModel(scene)
         self.player = Player(self.model, self)
         self.viewport = Viewport(self.model)
-        self.readout = QLabel("Move the mouse over the view to read where its light comes from.")
+        self.readout = QLabel(self.tr("Move the mouse over the view to read where its light comes from."))
         self.readout.setObjectName("rayReadout")
         self.readout.setWordWrap(True)
         self.view_area = ViewArea(self.viewport, self.readout)
@@ -306,10 +333,10 @@ class MainWindow(QMainWindow):
         column.setContentsMargins(0, 0, 0, 0)
         column.addWidget(self.observer_panel)
         column.addWidget(self.camera_panel)
-        self.docks = {"Lesson": _dock("Lesson", self.lesson_panel, self),
-                      "Effects": _dock("Effects", self.effects_panel, self, scrolling=True),
-                      "Observer": _dock("Observer", observer_and_camera, self, scrolling=True),
-                      "Plots": _dock("Plots", self.plots, self)}
+        self.docks = {"Lesson": _dock("Lesson", self.tr("Lesson"), self.lesson_panel, self),
+                      "Effects": _dock("Effects", self.tr("Effects"), self.effects_panel, self, scrolling=True),
+                      "Observer": _dock("Observer", self.tr("Observer"), observer_and_camera, self, scrolling=True),
+                      "Plots": _dock("Plots", self.tr("Plots"), self.plots, self)}
         self._arranged_for: bool | None = None  # wide or not, once arranged
         self._docks_sized = False
         self._normal_geometry = QRect()
@@ -327,7 +354,7 @@ class MainWindow(QMainWindow):
         self.message.setTextFormat(Qt.TextFormat.PlainText)  # it quotes files: their text is never markup
         self.frame_rate_label = QLabel()
         self.frame_rate_label.setMinimumWidth(self.frame_rate_label.fontMetrics().horizontalAdvance(
-            "0000×0000  preview at 100% resolution  000 ms  00.0 fps"))
+            self._frame_line(8888, 8888, False, 1.0, 888.0, 88.8)))
         self.statusBar().addWidget(self.message, stretch=1)
         self.statusBar().addPermanentWidget(self.frame_rate_label)
         self._message_timer = QTimer(self, singleShot=True)
@@ -347,7 +374,7 @@ class MainWindow(QMainWindow):
         self.model.changed.connect(self._on_model_changed)
         self.lesson_panel.step_shown.connect(lambda _name, _index: self._on_step_shown())
         self._on_model_changed(frozenset({"title"}))
-        self.lesson_panel.show_no_lesson("Choose a lesson above, or open a scene from the File menu.")
+        self.lesson_panel.show_no_lesson(self.tr("Choose a lesson above, or open a scene from the File menu."))
 
     def arrange_docks(self, wide: bool) -> None:
         """Narrow: every panel a tab of the right column, the lesson raised. Wide: the effects and the
@@ -488,7 +515,7 @@ class MainWindow(QMainWindow):
             return
         scene = self.model.scene
         active = active_effects(scene.spacetime.mass == 0)
-        self.viewport.set_strip([(f"{number} {EFFECT_NAMES[name]}", getattr(scene.effects, name), name in active)
+        self.viewport.set_strip([(f"{number} {effect_word(name)}", getattr(scene.effects, name), name in active)
                                  for number, name in enumerate(EFFECT_ORDER, start=1)])
 
     def _on_step_shown(self) -> None:
@@ -575,60 +602,64 @@ class MainWindow(QMainWindow):
 
     # -- menus -------------------------------------------------------------------------------
     def _build_menus(self) -> None:
-        file_menu = self.menuBar().addMenu("&File")
-        file_actions = (("&Open scene (TOML or PNG)...", QKeySequence.StandardKey.Open, self._ask_open),
-                        ("&Save scene...", QKeySequence.StandardKey.Save, self._ask_save),
-                        ("&Export view (PNG)...", "Ctrl+E", self._ask_export_view),
-                        ("Export effect &panel (PNG)...", "Ctrl+Shift+E", self._ask_export_panel))
+        file_menu = self.menuBar().addMenu(self.tr("&File"))
+        file_menu.setObjectName("fileMenu")
+        file_actions = ((self.tr("&Open scene (TOML or PNG)..."), QKeySequence.StandardKey.Open, self._ask_open),
+                        (self.tr("&Save scene..."), QKeySequence.StandardKey.Save, self._ask_save),
+                        (self.tr("&Export view (PNG)..."), "Ctrl+E", self._ask_export_view),
+                        (self.tr("Export effect &panel (PNG)..."), "Ctrl+Shift+E", self._ask_export_panel))
         for text, shortcut, slot in file_actions:
             action = file_menu.addAction(text)
             action.setShortcut(QKeySequence(shortcut))
             action.triggered.connect(slot)
         file_menu.addSeparator()
-        quit_action = file_menu.addAction("&Quit")
+        quit_action = file_menu.addAction(self.tr("&Quit"))
         quit_action.setShortcut(QKeySequence.StandardKey.Quit)
         quit_action.triggered.connect(self.close)
-        view_menu = self.menuBar().addMenu("&View")
+        view_menu = self.menuBar().addMenu(self.tr("&View"))
+        view_menu.setObjectName("viewMenu")
         for action in self.viewport.look_actions:
             view_menu.addAction(action)
         view_menu.addSeparator()
-        play = self.play_action = QAction("Play / pause proper time", self)
+        play = self.play_action = QAction(self.tr("Play / pause proper time"), self)
         play.setShortcut(QKeySequence(Qt.Key.Key_Space))
         play.triggered.connect(self.observer_panel.time.toggle_play)
         self.addAction(play)
         view_menu.addAction(play)
         view_menu.addSeparator()
-        panels_menu = view_menu.addMenu("&Panels")
+        panels_menu = view_menu.addMenu(self.tr("&Panels"))
+        panels_menu.setObjectName("panelsMenu")
         for dock in self.docks.values():
             panels_menu.addAction(dock.toggleViewAction())
-        self.panels_action = QAction("Hide / show all panels", self)
+        self.panels_action = QAction(self.tr("Hide / show all panels"), self)
         self.panels_action.setShortcut(QKeySequence("F9"))
         self.panels_action.triggered.connect(self.toggle_panels)
         self.addAction(self.panels_action)
         panels_menu.addSeparator()
         panels_menu.addAction(self.panels_action)
-        notes = QAction("Presenter's &notes (the step's full text in a window)", self)
+        notes = QAction(self.tr("Presenter's &notes (the step's full text in a window)"), self)
         notes.setShortcut(QKeySequence("Ctrl+N"))
         notes.triggered.connect(self.show_notes)
         self.addAction(notes)
         view_menu.addAction(notes)
-        self.present_action = QAction("&Present (view full screen, caption)", self, checkable=True)
+        self.present_action = QAction(self.tr("&Present (view full screen, caption)"), self, checkable=True)
         self.present_action.setShortcut(QKeySequence("F5"))
         self.present_action.toggled.connect(self.set_presenting)
         self.addAction(self.present_action)
         view_menu.addAction(self.present_action)
         self.present_key_actions = []
         for text, keys, slot in PRESENT_KEYS:
-            action = QAction(text, self)
+            action = QAction(key_words(text), self)
             action.setShortcuts([QKeySequence(key) for key in keys])
             action.triggered.connect(getattr(self, slot))
             action.setEnabled(False)
             self.addAction(action)
             self.present_key_actions.append(action)
-        effects_menu = self.menuBar().addMenu("E&ffects")
+        effects_menu = self.menuBar().addMenu(self.tr("E&ffects"))
+        effects_menu.setObjectName("effectsMenu")
         self.view_key_actions = {}
         for text, keys, slot, argument in VIEW_KEYS:
-            action = QAction(text, self)
+            action = QAction(key_words(text, argument), self)
             action.setShortcuts([QKeySequence(key) for key in keys])
             method = getattr(self, slot)
             action.triggered.connect(lambda _checked=False, method=method, argument=argument:
@@ -636,12 +667,17 @@ class MainWindow(QMainWindow):
             self.addAction(action)
             effects_menu.addAction(action)
             self.view_key_actions[keys[0]] = action
-        help_menu = self.menuBar().addMenu("&Help")
-        help_menu.addAction("Mouse and keys").triggered.connect(
-            lambda: QMessageBox.information(self, "Mouse and keys", keys_help()))
-        help_menu.addAction("About relviz").triggered.connect(lambda: QMessageBox.about(
-            self, "About relviz", f"relviz {__version__}: what an observer really sees near a Schwarzschild "
-                                  "black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025)."))
+        help_menu = self.menuBar().addMenu(self.tr("&Help"))
+        help_menu.setObjectName("helpMenu")
+        help_menu.addAction(self.tr("Mouse and keys")).triggered.connect(
+            lambda: QMessageBox.information(self, self.tr("Mouse and keys"), keys_help()))
+        help_menu.addAction(self.tr("About relviz")).triggered.connect(lambda: QMessageBox.about(
+            self, self.tr("About relviz"), self.about_text()))
+
+    def about_text(self) -> str:
+        """Help ▸ About relviz: the version and what relviz shows, after which paper."""
+        return self.tr("relviz {version}: what an observer really sees near a Schwarzschild black hole, after "
+                       "A. Riazuelo, Seeing relativity I (arXiv:1511.06025).").format(version=__version__)
 
     # -- files (the dialogs ask, these do; tests call these) ---------------------------------
     def open_scene(self, path: str | Path) -> bool:
@@ -655,22 +691,22 @@ class MainWindow(QMainWindow):
             self.show_message(str(error) if error.source else f"{path}: {error}")
             return False
         except Exception as error:  # the last line of defence: no file takes the window down
-            self.show_message(f"{path}: cannot open: {one_line(error)}")
+            self.show_message(self.tr("{path}: cannot open: {error}").format(path=path, error=one_line(error)))
             return False
-        self.lesson_panel.show_no_lesson(f"This scene comes from {Path(path).name}. Choose a lesson above to "
-                                         "start one.")
-        self.show_message(f"Opened {path}", error=False)
+        self.lesson_panel.show_no_lesson(self.tr("This scene comes from {file}. Choose a lesson above to start one.")
+                                         .format(file=Path(path).name))
+        self.show_message(self.tr("Opened {path}").format(path=path), error=False)
         return True
 
     def save_scene(self, path: str | Path) -> None:
         self.model.scene.write_toml(path)
-        self.show_message(f"Saved the scene to {path}", error=False)
+        self.show_message(self.tr("Saved the scene to {path}").format(path=path), error=False)
 
     def export_view(self, path: str | Path) -> None:
         """The current view at the view's size and the scene's quality, as a PNG carrying the scene."""
         width, height = self.viewport.device_size()
         write_png(path, self.viewport.render_image(width, height), self.model.scene)
-        self.show_message(f"Exported the view to {path}", error=False)
+        self.show_message(self.tr("Exported the view to {path}").format(path=path), error=False)
 
     def export_effect_panel(self, path: str | Path, size: tuple[int, int] = (480, 360),
                             columns: int = DEFAULT_COLUMNS) -> None:
@@ -684,20 +720,21 @@ class MainWindow(QMainWindow):
         finally:
             QApplication.restoreOverrideCursor()
         write_png(path, image, self.model.scene)
-        self.show_message(f"Exported the effect panel to {path}", error=False)
+        self.show_message(self.tr("Exported the effect panel to {path}").format(path=path), error=False)
 
     def _ask_open(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(self, "Open scene", "", "Scenes (*.toml *.png);;All files (*)")
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("Open scene"), "",
+                                              self.tr("Scenes (*.toml *.png);;All files (*)"))
         if path:
             self.open_scene(path)
 
     def _ask_save(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(self, "Save scene", "scene.toml", "Scenes (*.toml)")
+        path, _ = QFileDialog.getSaveFileName(self, self.tr("Save scene"), "scene.toml", self.tr("Scenes (*.toml)"))
         if path:
             self._report_os_errors(self.save_scene, path)
 
     def _ask_export_view(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(self, "Export view", "view.png", "PNG images (*.png)")
+        path, _ = QFileDialog.getSaveFileName(self, self.tr("Export view"), "view.png", self.tr("PNG images (*.png)"))
         if path:
             self._report_os_errors(self.export_view, path)
 
@@ -705,7 +742,8 @@ class MainWindow(QMainWindow):
         dialog = PanelExportDialog(self)
         if dialog.exec() != QDialog.DialogCode.Accepted:
             return
-        path, _ = QFileDialog.getSaveFileName(self, "Export effect panel", "panel.png", "PNG images (*.png)")
+        path, _ = QFileDialog.getSaveFileName(self, self.tr("Export effect panel"), "panel.png",
+                                              self.tr("PNG images (*.png)"))
         if path:
             size = (dialog.view_width.value(), dialog.view_height.value())
             self._report_os_errors(self.export_effect_panel, path, size, dialog.columns.value())
@@ -714,7 +752,7 @@ class MainWindow(QMainWindow):
         try:
             action(*args)
         except (OSError, RuntimeError, ValueError) as error:
-            self.show_message(f"Could not write {args[0]}: {error}")
+            self.show_message(self.tr("Could not write {path}: {error}").format(path=args[0], error=error))
 
     # -- status ------------------------------------------------------------------------------
     def show_message(self, text: str, error: bool = True) -> None:
@@ -736,9 +774,17 @@ class MainWindow(QMainWindow):
         if not frame.full_quality and now - self._frame_line_shown < FRAME_LINE_INTERVAL_S:
             return
         self._frame_line_shown = now
-        quality = "full quality" if frame.full_quality else f"preview at {frame.scale:.0%} resolution"
-        text = f"{frame.width}×{frame.height}  {quality}  {frame.milliseconds:.0f} ms"
-        self.frame_rate_label.setText(text if rate is None else f"{text}  {rate:.1f} fps")
+        self.frame_rate_label.setText(self._frame_line(frame.width, frame.height, frame.full_quality, frame.scale,
+                                                       frame.milliseconds, rate))
+
+    def _frame_line(self, width: int, height: int, full_quality: bool, scale: float, milliseconds: float,
+                    rate: float | None) -> str:
+        """The status bar's frame line: "1024×768  full quality  35 ms  28.5 fps"."""
+        quality = self.tr("full quality") if full_quality else self.tr("preview at {percent}% resolution").format(
+            percent=number(100 * scale, ".0f"))
+        text = self.tr("{width}×{height}  {quality}  {milliseconds} ms").format(
+            width=width, height=height, quality=quality, milliseconds=number(milliseconds, ".0f"))
+        return text if rate is None else self.tr("{line}  {rate} fps").format(line=text, rate=number(rate, ".1f"))
 
     def _on_model_changed(self, keys) -> None:
         switched_on = [name for name in EFFECT_ORDER if f"effects.{name}" in keys and getattr(self.model.scene.effects, name)]

@@ -92,7 +92,7 @@ def test_bool_and_choice_controls_work_both_ways(qtbot, model):
         qtbot.addWidget(widget)
     switch.check_box.click()
     assert model.scene.effects.lensing is False
-    choice.combo.textActivated.emit("rectilinear")
+    choice.combo.activated.emit(choice.combo.findData("rectilinear"))
     assert model.scene.camera.projection == "rectilinear"
     model.update({"effects.lensing": True, "camera.projection": "stereographic"})
     assert switch.check_box.isChecked() and choice.combo.currentText() == "stereographic"
@@ -103,7 +103,7 @@ def test_a_choice_refused_by_a_rule_between_fields_says_which_and_snaps_back(qtb
     qtbot.addWidget(motion)
     model.set("observer.r", 2.5)
     motion.combo.setCurrentText("circular")
-    motion.combo.textActivated.emit("circular")  # circular orbits need r > 3
+    motion.combo.activated.emit(motion.combo.findData("circular"))  # circular orbits need r > 3
     assert "observer.r" in motion.error_label.text() and motion.combo.currentText() == "static"
     assert model.scene.observer.motion == "static"
 

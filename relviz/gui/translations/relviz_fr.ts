@@ -1,4 +1,1044 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
+<context>
+    <name>CameraPanel</name>
+    <message>
+        <location filename="../observer_panel.py" line="171"/>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="172"/>
+        <source>In the view: drag to look around, wheel to zoom.
+Keys: H at the hole, F forward, B backward, A away, S sideways.</source>
+        <translation>Dans la vue&#xa0;: faites glisser pour regarder autour de vous, la molette zoome.
+Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du trou, S de côté.</translation>
+    </message>
+</context>
+<context>
+    <name>Choice</name>
+    <message>
+        <location filename="../controls.py" line="126"/>
+        <source>collapse</source>
+        <translation>effondrement</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="127"/>
+        <source>maximal</source>
+        <translation>maximale</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="128"/>
+        <source>static</source>
+        <translation>statique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="129"/>
+        <source>free-fall</source>
+        <translation>chute libre</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="130"/>
+        <source>free-fall-from</source>
+        <translation>chute libre depuis r0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="131"/>
+        <source>circular</source>
+        <translation>circulaire</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="132"/>
+        <source>parabolic</source>
+        <translation>parabolique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="133"/>
+        <source>hyperbolic</source>
+        <translation>hyperbolique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="134"/>
+        <source>geodesic</source>
+        <translation>géodésique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="135"/>
+        <source>uniform</source>
+        <translation>uniforme</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="136"/>
+        <source>in</source>
+        <translation>entrante</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="137"/>
+        <source>out</source>
+        <translation>sortante</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="138"/>
+        <source>hole</source>
+        <translation>vers le trou</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="139"/>
+        <source>away</source>
+        <translation>à l&apos;opposé du trou</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="140"/>
+        <source>forward</source>
+        <translation>devant</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="141"/>
+        <source>backward</source>
+        <translation>derrière</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="142"/>
+        <source>left</source>
+        <translation>à gauche</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="143"/>
+        <source>right</source>
+        <translation>à droite</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="144"/>
+        <source>up</source>
+        <translation>en haut</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="145"/>
+        <source>down</source>
+        <translation>en bas</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="146"/>
+        <source>stereographic</source>
+        <translation>stéréographique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="147"/>
+        <source>rectilinear</source>
+        <translation>rectiligne</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="148"/>
+        <source>checkerboard</source>
+        <translation>damier</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="149"/>
+        <source>milky-way</source>
+        <translation>Voie lactée</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="150"/>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+</context>
+<context>
+    <name>DeflectionPlot</name>
+    <message>
+        <location filename="../plots.py" line="34"/>
+        <source>look angle ψ (°), 180 = at the hole</source>
+        <translation>angle de visée ψ (°), 180 = vers le trou</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="55"/>
+        <source>Flat spacetime: φ∞ = ψ</source>
+        <translation>Espace-temps plat&#xa0;: φ∞ = ψ</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="57"/>
+        <source>Light bending off: φ∞ = ψ</source>
+        <translation>Déviation de la lumière désactivée&#xa0;: φ∞ = ψ</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="58"/>
+        <source>Deflection at r = {r} M</source>
+        <translation>Déviation à r = {r} M</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="71"/>
+        <source>sky azimuth φ∞ (°)</source>
+        <translation>azimut sur le ciel φ∞ (°)</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="76"/>
+        <source>straight rays: φ∞ = ψ</source>
+        <translation>rayons rectilignes&#xa0;: φ∞ = ψ</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="77"/>
+        <source>from our sky</source>
+        <translation>depuis notre ciel</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="78"/>
+        <source>from the other universe</source>
+        <translation>depuis l&apos;autre univers</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="93"/>
+        <source>look angle ψ (°)</source>
+        <translation>angle de visée ψ (°)</translation>
+    </message>
+</context>
+<context>
+    <name>Field</name>
+    <message>
+        <location filename="../controls.py" line="38"/>
+        <source>mass</source>
+        <translation>masse</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="39"/>
+        <source>extension</source>
+        <translation>extension</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="40"/>
+        <source>white hole temperature</source>
+        <translation>température du trou blanc</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="41"/>
+        <source>motion</source>
+        <translation>mouvement</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="42"/>
+        <source>r</source>
+        <translation>r</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="43"/>
+        <source>tau</source>
+        <translation>τ</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="44"/>
+        <source>r0</source>
+        <translation>r0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="45"/>
+        <source>r periastron</source>
+        <translation>r du périastre</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="46"/>
+        <source>v infinity</source>
+        <translation>v à l&apos;infini</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="47"/>
+        <source>energy</source>
+        <translation>énergie</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="48"/>
+        <source>angular momentum</source>
+        <translation>moment cinétique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="49"/>
+        <source>direction</source>
+        <translation>sens</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="50"/>
+        <source>speed</source>
+        <translation>vitesse</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="51"/>
+        <source>longitude</source>
+        <translation>longitude</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="52"/>
+        <source>latitude</source>
+        <translation>latitude</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="53"/>
+        <source>heading</source>
+        <translation>cap</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="54"/>
+        <source>look</source>
+        <translation>regard</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="55"/>
+        <source>yaw</source>
+        <translation>lacet</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="56"/>
+        <source>pitch</source>
+        <translation>tangage</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="57"/>
+        <source>roll</source>
+        <translation>roulis</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="58"/>
+        <source>fov</source>
+        <translation>champ de vision</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="59"/>
+        <source>projection</source>
+        <translation>projection</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="60"/>
+        <source>aberration</source>
+        <translation>aberration</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="61"/>
+        <source>doppler</source>
+        <translation>effet Doppler</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="62"/>
+        <source>intensity</source>
+        <translation>intensité</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="63"/>
+        <source>lensing</source>
+        <translation>déviation de la lumière</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="64"/>
+        <source>gravitational shift</source>
+        <translation>décalage gravitationnel</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="65"/>
+        <source>amplification</source>
+        <translation>amplification</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="66"/>
+        <source>background</source>
+        <translation>fond du ciel</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="67"/>
+        <source>stars</source>
+        <translation>étoiles</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="68"/>
+        <source>star magnitude limit</source>
+        <translation>magnitude limite des étoiles</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="69"/>
+        <source>temperature</source>
+        <translation>température</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="70"/>
+        <source>exposure</source>
+        <translation>exposition</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="71"/>
+        <source>amplification map</source>
+        <translation>carte d&apos;amplification</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="72"/>
+        <source>supersample</source>
+        <translation>suréchantillonnage</translation>
+    </message>
+</context>
+<context>
+    <name>FieldControl</name>
+    <message>
+        <location filename="../controls.py" line="172"/>
+        <source>{key}: {doc} (allowed: {allowed})</source>
+        <translation>{key}&#xa0;: {doc} (valeurs permises&#xa0;: {allowed})</translation>
+    </message>
+</context>
+<context>
+    <name>FieldDoc</name>
+    <message>
+        <location filename="../controls.py" line="75"/>
+        <source>mass M of the hole; 0 is flat spacetime</source>
+        <translation>masse M du trou&#x202f;; 0 donne l&apos;espace-temps plat</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="76"/>
+        <source>collapse: past-horizon rays are black (the star that collapsed); maximal: the full analytic extension, with region III&apos;s own sky and a glowing white hole</source>
+        <translation>effondrement&#xa0;: les rayons venus de l&apos;horizon passé sont noirs (l&apos;étoile qui s&apos;est effondrée)&#x202f;; maximale&#xa0;: l&apos;extension analytique complète, avec le ciel propre de la région III et un trou blanc lumineux</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="79"/>
+        <source>black-body temperature of the white hole (maximal extension)</source>
+        <translation>température de corps noir du trou blanc (extension maximale)</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="81"/>
+        <source>trajectory: at rest; radial fall from rest at infinity; radial fall from rest at r0; circular orbit; E = 1 orbit of periastron r_periastron; orbit of speed v_infinity at infinity and periastron r_periastron; geodesic of energy and angular_momentum through r; uniform motion at speed in flat spacetime</source>
+        <translation>trajectoire&#xa0;: au repos&#x202f;; chute radiale depuis le repos à l&apos;infini&#x202f;; chute radiale depuis le repos en r0&#x202f;; orbite circulaire&#x202f;; orbite E = 1 de périastre r_periastron&#x202f;; orbite de vitesse v_infinity à l&apos;infini et de périastre r_periastron&#x202f;; géodésique d&apos;énergie energy et de moment cinétique angular_momentum passant par r&#x202f;; mouvement uniforme à la vitesse speed en espace-temps plat</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="86"/>
+        <source>Schwarzschild radius r at τ = 0 (static, free-fall, circular, geodesic)</source>
+        <translation>coordonnée radiale de Schwarzschild r en τ = 0 (statique, chute libre, circulaire, géodésique)</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="87"/>
+        <source>proper time along the trajectory, from its τ = 0 event</source>
+        <translation>temps propre le long de la trajectoire, compté depuis son événement τ = 0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="88"/>
+        <source>radius of rest where free-fall-from starts</source>
+        <translation>rayon de repos d&apos;où part la chute libre depuis r0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="89"/>
+        <source>periastron of the parabolic and hyperbolic orbits</source>
+        <translation>périastre des orbites parabolique et hyperbolique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="90"/>
+        <source>speed at infinity of the hyperbolic orbit</source>
+        <translation>vitesse à l&apos;infini de l&apos;orbite hyperbolique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="91"/>
+        <source>energy per unit mass E of the geodesic</source>
+        <translation>énergie par unité de masse E de la géodésique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="92"/>
+        <source>angular momentum per unit mass L of the geodesic</source>
+        <translation>moment cinétique par unité de masse L de la géodésique</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="93"/>
+        <source>whether the geodesic moves inward or outward at r</source>
+        <translation>si la géodésique va vers l&apos;intérieur ou vers l&apos;extérieur en r</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="94"/>
+        <source>speed of the uniform motion</source>
+        <translation>vitesse du mouvement uniforme</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="95"/>
+        <source>sky longitude of the outward radial direction e_r at τ = 0</source>
+        <translation>longitude sur le ciel de la direction radiale sortante e_r en τ = 0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="96"/>
+        <source>sky latitude of the outward radial direction e_r at τ = 0</source>
+        <translation>latitude sur le ciel de la direction radiale sortante e_r en τ = 0</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="97"/>
+        <source>direction of e_t (the motion, the orbital plane) on the sky at e_r: 0 = toward increasing longitude, 90 = toward the north pole</source>
+        <translation>direction de e_t (le mouvement, le plan de l&apos;orbite) sur le ciel en e_r&#xa0;: 0 = vers les longitudes croissantes, 90 = vers le pôle nord</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="100"/>
+        <source>named view: at the hole (-e_r), away from it, along the motion, against it, or sideways to it (up is the orbit normal e_n)</source>
+        <translation>vue nommée&#xa0;: vers le trou (-e_r), à l&apos;opposé, dans le sens du mouvement, à contresens, ou de côté (le haut est la normale à l&apos;orbite e_n)</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="103"/>
+        <source>turns the view right about the camera&apos;s up axis</source>
+        <translation>tourne la vue vers la droite autour de l&apos;axe vertical de la caméra</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="104"/>
+        <source>tilts the view up about its right axis, after the yaw</source>
+        <translation>incline la vue vers le haut autour de son axe horizontal, après le lacet</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="105"/>
+        <source>turns the camera clockwise about the view axis, last</source>
+        <translation>tourne la caméra dans le sens horaire autour de l&apos;axe de visée, en dernier</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="106"/>
+        <source>full horizontal opening angle (its upper bound depends on projection)</source>
+        <translation>angle d&apos;ouverture horizontal total (sa borne supérieure dépend de la projection)</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="107"/>
+        <source>stereographic keeps the silhouette a circle; rectilinear is the perspective view</source>
+        <translation>la projection stéréographique garde la silhouette circulaire&#x202f;; la rectiligne est la vue en perspective</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="109"/>
+        <source>off: view directions are the reference frame&apos;s</source>
+        <translation>désactivée&#xa0;: les directions de visée sont celles du référentiel de référence</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="110"/>
+        <source>off: the kinetic part of the frequency shift is 1</source>
+        <translation>désactivé&#xa0;: la part cinématique du décalage de fréquence vaut 1</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="111"/>
+        <source>on: bolometric intensity scales as (1 + z)^-4; off: only the colour shifts</source>
+        <translation>activée&#xa0;: l&apos;intensité bolométrique varie comme (1 + z)^-4&#x202f;; désactivée&#xa0;: seule la couleur change</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="113"/>
+        <source>off: light travels in straight lines and no silhouette is drawn</source>
+        <translation>désactivée&#xa0;: la lumière se propage en ligne droite et aucune silhouette n&apos;est dessinée</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="114"/>
+        <source>off: the gravitational part of the frequency shift is 1</source>
+        <translation>désactivé&#xa0;: la part gravitationnelle du décalage de fréquence vaut 1</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="115"/>
+        <source>stars&apos; flux scales by the solid-angle ratio f of each image</source>
+        <translation>le flux des étoiles est multiplié par le rapport d&apos;angles solides f de chaque image</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="116"/>
+        <source>the paper&apos;s 5° checkerboard, the Milky Way panorama, a uniform black body, or black</source>
+        <translation>le damier de 5° de l&apos;article, le panorama de la Voie lactée, un corps noir uniforme, ou du noir</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="118"/>
+        <source>draw the catalogue stars as point sources</source>
+        <translation>dessine les étoiles du catalogue comme des sources ponctuelles</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="119"/>
+        <source>faintest V magnitude of the stars drawn</source>
+        <translation>magnitude V des étoiles les plus faibles dessinées</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="120"/>
+        <source>black-body temperature of the uniform sky and the checkerboard</source>
+        <translation>température de corps noir du ciel uniforme et du damier</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="121"/>
+        <source>brightness multiplier before tone mapping</source>
+        <translation>facteur de luminosité avant la compression des tons</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="122"/>
+        <source>multiply the sky by the amplification f (paper Fig. 8)</source>
+        <translation>multiplie le ciel par l&apos;amplification f (figure 8 de l&apos;article)</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="123"/>
+        <source>samples per pixel along each axis</source>
+        <translation>échantillons par pixel selon chaque axe</translation>
+    </message>
+</context>
+<context>
+    <name>FieldSpec</name>
+    <message>
+        <location filename="../controls.py" line="152"/>
+        <source>true, false</source>
+        <translation>oui, non</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="152"/>
+        <source>any text</source>
+        <translation>tout texte</translation>
+    </message>
+    <message>
+        <location filename="../controls.py" line="153"/>
+        <source>any finite number</source>
+        <translation>tout nombre fini</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <location filename="../window.py" line="71"/>
+        <source>Play / pause the step&apos;s animation (proper time where it has none)</source>
+        <translation>Lecture / pause de l&apos;animation de l&apos;étape (le temps propre si elle n&apos;en a pas)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="73"/>
+        <source>{effect} on / off</source>
+        <translation>{effect}&#xa0;: activer / désactiver</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="75"/>
+        <source>All effects off</source>
+        <translation>Tous les effets désactivés</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="76"/>
+        <source>Next effect</source>
+        <translation>Effet suivant</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="77"/>
+        <source>Divide the view: without / with the effect switched on last</source>
+        <translation>Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="79"/>
+        <source>Labels: names at each image, silhouette, Einstein ring, angle scale</source>
+        <translation>Étiquettes&#xa0;: noms sur chaque image, silhouette, anneau d&apos;Einstein, échelle des angles</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="81"/>
+        <source>Larger caption and panel text</source>
+        <translation>Légende et texte des panneaux plus grands</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="82"/>
+        <source>Smaller caption and panel text</source>
+        <translation>Légende et texte des panneaux plus petits</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="83"/>
+        <source>Restart the step</source>
+        <translation>Recommencer l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="84"/>
+        <source>Next step</source>
+        <translation>Étape suivante</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="85"/>
+        <source>Previous step</source>
+        <translation>Étape précédente</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="86"/>
+        <source>Caption and effect strip on / off</source>
+        <translation>Afficher / masquer la légende et le bandeau des effets</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="87"/>
+        <source>Blank screen</source>
+        <translation>Écran noir</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="88"/>
+        <source>Leave the presentation</source>
+        <translation>Quitter la présentation</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="90"/>
+        <source>Play / pause proper time (while presenting: the next step)</source>
+        <translation>Lecture / pause du temps propre (en présentation&#xa0;: l&apos;étape suivante)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="92"/>
+        <source>Hide / show the panels</source>
+        <translation>Masquer / afficher les panneaux</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="93"/>
+        <source>Present</source>
+        <translation>Présenter</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="94"/>
+        <source>Presenter&apos;s notes: the step&apos;s full text in a window</source>
+        <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="119"/>
+        <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
+        <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="121"/>
+        <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
+        <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="319"/>
+        <source>Move the mouse over the view to read where its light comes from.</source>
+        <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="336"/>
+        <source>Lesson</source>
+        <translation>Leçon</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="337"/>
+        <source>Effects</source>
+        <translation>Effets</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="338"/>
+        <source>Observer</source>
+        <translation>Observateur</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="339"/>
+        <source>Plots</source>
+        <translation>Graphiques</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="377"/>
+        <source>Choose a lesson above, or open a scene from the File menu.</source>
+        <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="605"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="607"/>
+        <source>&amp;Open scene (TOML or PNG)...</source>
+        <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="608"/>
+        <source>&amp;Save scene...</source>
+        <translation>&amp;Enregistrer la scène…</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="609"/>
+        <source>&amp;Export view (PNG)...</source>
+        <translation>E&amp;xporter la vue (PNG)…</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="610"/>
+        <source>Export effect &amp;panel (PNG)...</source>
+        <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="616"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="619"/>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="624"/>
+        <source>Play / pause proper time</source>
+        <translation>Lecture / pause du temps propre</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="630"/>
+        <source>&amp;Panels</source>
+        <translation>&amp;Panneaux</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="634"/>
+        <source>Hide / show all panels</source>
+        <translation>Masquer / afficher tous les panneaux</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="640"/>
+        <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
+        <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="645"/>
+        <source>&amp;Present (view full screen, caption)</source>
+        <translation>P&amp;résenter (vue en plein écran, légende)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="658"/>
+        <source>E&amp;ffects</source>
+        <translation>&amp;Effets</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="670"/>
+        <source>&amp;Help</source>
+        <translation>A&amp;ide</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="672"/>
+        <location filename="../window.py" line="673"/>
+        <source>Mouse and keys</source>
+        <translation>Souris et touches</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="674"/>
+        <location filename="../window.py" line="675"/>
+        <source>About relviz</source>
+        <translation>À propos de relviz</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="679"/>
+        <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
+        <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="694"/>
+        <source>{path}: cannot open: {error}</source>
+        <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="696"/>
+        <source>This scene comes from {file}. Choose a lesson above to start one.</source>
+        <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="698"/>
+        <source>Opened {path}</source>
+        <translation>{path} ouvert</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="703"/>
+        <source>Saved the scene to {path}</source>
+        <translation>Scène enregistrée dans {path}</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="709"/>
+        <source>Exported the view to {path}</source>
+        <translation>Vue exportée dans {path}</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="723"/>
+        <source>Exported the effect panel to {path}</source>
+        <translation>Panneau d&apos;effets exporté dans {path}</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="726"/>
+        <source>Open scene</source>
+        <translation>Ouvrir une scène</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="727"/>
+        <source>Scenes (*.toml *.png);;All files (*)</source>
+        <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="732"/>
+        <source>Save scene</source>
+        <translation>Enregistrer la scène</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="732"/>
+        <source>Scenes (*.toml)</source>
+        <translation>Scènes (*.toml)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="737"/>
+        <source>Export view</source>
+        <translation>Exporter la vue</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="737"/>
+        <location filename="../window.py" line="746"/>
+        <source>PNG images (*.png)</source>
+        <translation>Images PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="745"/>
+        <source>Export effect panel</source>
+        <translation>Exporter un panneau d&apos;effets</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="755"/>
+        <source>Could not write {path}: {error}</source>
+        <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="783"/>
+        <source>full quality</source>
+        <translation>pleine qualité</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="783"/>
+        <source>preview at {percent}% resolution</source>
+        <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="785"/>
+        <source>{width}×{height}  {quality}  {milliseconds} ms</source>
+        <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="787"/>
+        <source>{line}  {rate} fps</source>
+        <translation>{line}  {rate}&#xa0;im/s</translation>
+    </message>
+</context>
+<context>
+    <name>ObserverPanel</name>
+    <message>
+        <location filename="../observer_panel.py" line="28"/>
+        <source>speed</source>
+        <translation>vitesse</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="29"/>
+        <source>region</source>
+        <translation>région</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="136"/>
+        <source>Motion</source>
+        <translation>Mouvement</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="138"/>
+        <source>The observer measures</source>
+        <translation>L&apos;observateur mesure</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="148"/>
+        <source>Placement on the sky</source>
+        <translation>Orientation sur le ciel</translation>
+    </message>
+</context>
+<context>
+    <name>OrbitPlot</name>
+    <message>
+        <location filename="../plots.py" line="215"/>
+        <source>Flat spacetime: no hole to orbit</source>
+        <translation>Espace-temps plat&#xa0;: pas de trou autour duquel orbiter</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="216"/>
+        <source>Orbit seen from above (region {region} now)</source>
+        <translation>Orbite vue de dessus (région {region} à présent)</translation>
+    </message>
+</context>
+<context>
+    <name>PanelExportDialog</name>
+    <message>
+        <location filename="../window.py" line="154"/>
+        <source>Export effect panel</source>
+        <translation>Exporter un panneau d&apos;effets</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="161"/>
+        <source>The view with the effects added one at a time, in teaching order.</source>
+        <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="164"/>
+        <source>width of each view (px)</source>
+        <translation>largeur de chaque vue (px)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="165"/>
+        <source>height of each view (px)</source>
+        <translation>hauteur de chaque vue (px)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="166"/>
+        <source>columns</source>
+        <translation>colonnes</translation>
+    </message>
+</context>
+<context>
+    <name>PlotsPanel</name>
+    <message>
+        <location filename="../plots.py" line="240"/>
+        <source>Deflection φ∞(ψ)</source>
+        <translation>Déviation φ∞(ψ)</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="241"/>
+        <source>Potential</source>
+        <translation>Potentiel</translation>
+    </message>
+    <message>
+        <location filename="../plots.py" line="242"/>
+        <source>Orbit</source>
+        <translation>Orbite</translation>
+    </message>
+</context>
+<context>
+    <name>PotentialPlot</name>
+    <message>
+        <location filename="../plots.py" line="175"/>
+        <source>Effective potential, L = {L} M, E² = {energy_squared}</source>
+        <translation>Potentiel effectif, L = {L} M, E² = {energy_squared}</translation>
+    </message>
+</context>
+<context>
+    <name>PresenterNotes</name>
+    <message>
+        <location filename="../window.py" line="180"/>
+        <source>Presenter&apos;s notes</source>
+        <translation>Notes du présentateur</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="199"/>
+        <source>Teacher: {note}</source>
+        <translation>Enseignant&#xa0;: {note}</translation>
+    </message>
+</context>
+<context>
+    <name>TimeControl</name>
+    <message>
+        <location filename="../observer_panel.py" line="42"/>
+        <source>Proper time τ</source>
+        <translation>Temps propre τ</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="58"/>
+        <source>1×: the whole range in {seconds} s</source>
+        <translation>1×&#xa0;: tout l&apos;intervalle en {seconds}&#xa0;s</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="59"/>
+        <source>playing speed</source>
+        <translation>vitesse de lecture</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="62"/>
+        <source>speed</source>
+        <translation>vitesse</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="102"/>
+        <source>❚❚  Pause</source>
+        <translation>❚❚  Pause</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="102"/>
+        <source>▶  Play</source>
+        <translation>▶  Lecture</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="112"/>
+        <source>no proper-time range on this trajectory ({error})</source>
+        <translation>pas d&apos;intervalle de temps propre sur cette trajectoire ({error})</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="119"/>
+        <source>τ does not change what a static or uniformly moving observer sees</source>
+        <translation>τ ne change rien à ce que voit un observateur statique ou en mouvement uniforme</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="125"/>
+        <source>τ = {tau} M   (slider from {low} to {high})</source>
+        <translation>τ = {tau} M   (curseur de {low} à {high})</translation>
+    </message>
+</context>
 </TS>
