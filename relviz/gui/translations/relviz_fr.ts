@@ -86,7 +86,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../controls.py" line="139"/>
         <source>away</source>
-        <translation>à l&apos;opposé du trou</translation>
+        <translation>à l&apos;opposé</translation>
     </message>
     <message>
         <location filename="../controls.py" line="140"/>
@@ -149,7 +149,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../plots.py" line="34"/>
         <source>look angle ψ (°), 180 = at the hole</source>
-        <translation>angle de visée ψ (°), 180 = vers le trou</translation>
+        <translation>angle de visée ψ (°), 180 = le trou</translation>
     </message>
     <message>
         <location filename="../plots.py" line="55"/>
@@ -297,7 +297,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../controls.py" line="58"/>
         <source>fov</source>
-        <translation>champ de vision</translation>
+        <translation>ouverture</translation>
     </message>
     <message>
         <location filename="../controls.py" line="59"/>
@@ -347,7 +347,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../controls.py" line="68"/>
         <source>star magnitude limit</source>
-        <translation>magnitude limite des étoiles</translation>
+        <translation>magnitude limite</translation>
     </message>
     <message>
         <location filename="../controls.py" line="69"/>
@@ -589,7 +589,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../window.py" line="75"/>
         <source>All effects off</source>
-        <translation>Tous les effets désactivés</translation>
+        <translation>Désactiver tous les effets</translation>
     </message>
     <message>
         <location filename="../window.py" line="76"/>
@@ -699,7 +699,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../window.py" line="339"/>
         <source>Plots</source>
-        <translation>Graphiques</translation>
+        <translation>Tracés</translation>
     </message>
     <message>
         <location filename="../window.py" line="377"/>
