@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QLocale, Qt
 from PySide6.QtGui import QBrush, QColor, QPen
 from PySide6.QtWidgets import QGraphicsEllipseItem, QTabWidget
 
@@ -45,6 +45,19 @@ def orbit_track(scene: Scene) -> dict[str, np.ndarray] | None:
     return None if span is None else _track(scene.trajectory(), span)
 
 
+class LocaleAxis(pg.AxisItem):
+    """An axis whose tick labels have the window's decimal sign (0,8 in French), as relviz.gui.i18n.number."""
+
+    def tickStrings(self, values, scale, spacing):
+        point = QLocale().decimalPoint()
+        return [text.replace(".", point) for text in super().tickStrings(values, scale, spacing)]
+
+
+def locale_axes() -> dict[str, LocaleAxis]:
+    """The bottom and left axes of a plot, with the window's decimal sign."""
+    return {side: LocaleAxis(side) for side in ("bottom", "left")}
+
+
 def _mark() -> pg.ScatterPlotItem:
     return pg.ScatterPlotItem(size=11, pen=pg.mkPen("#16181d", width=1.5), brush=MARK_BRUSH)
 
@@ -62,7 +75,7 @@ class DeflectionPlot(pg.PlotWidget):
     """φ∞ against the look angle ψ of the reference observer at the observer's r (paper Fig. 1)."""
 
     def __init__(self, model: SceneModel, parent=None):
-        super().__init__(parent)
+        super().__init__(parent, axisItems=locale_axes())
         self.model = model
         self._shown = None  # the (table, extension) drawn
         self._legend_origins = None  # the branches the legend names
@@ -132,7 +145,7 @@ class PotentialPlot(pg.PlotWidget):
     """V(r) = A (1 + L²/r²) for the observer's L, with its r and its E² = u_t² marked."""
 
     def __init__(self, model: SceneModel, parent=None):
-        super().__init__(parent)
+        super().__init__(parent, axisItems=locale_axes())
         self.model = model
         item = self.getPlotItem()
         item.setLabel("bottom", "r (M)")
@@ -181,7 +194,7 @@ class OrbitPlot(pg.PlotWidget):
     the horizon (black disc) and the photon sphere (dashed)."""
 
     def __init__(self, model: SceneModel, parent=None):
-        super().__init__(parent)
+        super().__init__(parent, axisItems=locale_axes())
         self.model = model
         item = self.getPlotItem()
         item.setAspectLocked(True)

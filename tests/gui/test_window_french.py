@@ -175,7 +175,7 @@ def test_help_and_about_in_french(speak, light_scene):
 
 def test_french_drop_downs_keep_the_scene_values_and_numbers_have_a_decimal_comma(speak, light_scene):
     """A French word chosen sets the English value; the static observer's energy E² = u_t² = 1 − 2/r
-    = 0,8 at r = 10 is written with a decimal comma, and so is the time slider's range."""
+    = 0,8 at r = 10 is written with a decimal comma, and so are the plots' ticks and the time slider's range."""
     from relviz.gui.window import MainWindow
 
     speak("fr")
@@ -187,6 +187,7 @@ def test_french_drop_downs_keep_the_scene_values_and_numbers_have_a_decimal_comm
     window.model.update({"observer.motion": "static", "observer.r": 10.0})
     assert motion.combo.currentText() == "statique"
     assert "E² = 0,8" in window.plots.potential.getPlotItem().titleLabel.text
+    assert window.plots.potential.getPlotItem().getAxis("left").tickStrings([0.8, 1.0], 1.0, 0.2) == ["0,8", "1,0"]
     window.model.update({"observer.motion": "free-fall"})
     label = window.observer_panel.time.label.text()
     assert re.fullmatch(r"τ = 0 M   \(curseur de -?\d+,\d+ à -?\d+(,\d+)?\)", label), label
