@@ -203,6 +203,14 @@ class FieldControl(QWidget):
         self.setToolTip(field_tooltip(self.spec))
         model.changed.connect(self._on_model_changed)
 
+    def describe(self, editor: QWidget, named: bool = True) -> None:
+        """The editor's tooltip and, for a screen reader, its accessible name (the field's label,
+        unless ``named`` is False: a check box is named by its text) and description (the tooltip)."""
+        editor.setToolTip(self.toolTip())
+        editor.setAccessibleDescription(self.toolTip())
+        if named:
+            editor.setAccessibleName(field_label(self.spec))
+
     def submit(self, value: Any) -> bool:
         """Ask the model for the value; on refusal show why and put the model's value back."""
         try:
@@ -236,7 +244,7 @@ class BoolControl(FieldControl):
     def __init__(self, model: SceneModel, key: str, text: str | None = None, resets=None, parent=None):
         super().__init__(model, key, resets, parent)
         self.check_box = QCheckBox(text or field_label(self.spec))
-        self.check_box.setToolTip(self.toolTip())
+        self.describe(self.check_box, named=False)
         self.editor_row.addWidget(self.check_box)
         self.show_value(model.get(key))
         self.check_box.toggled.connect(self.submit)
@@ -255,6 +263,7 @@ class ChoiceControl(FieldControl):
         self.combo = QComboBox()
         for value in self.spec.choices:
             self.combo.addItem(choice_name(value), value)  # shown in words, the value as its data
+        self.describe(self.combo)
         self.editor_row.addWidget(self.combo)
         self.show_value(model.get(key))
         self.combo.activated.connect(lambda index: self.submit(self.combo.itemData(index)))
@@ -272,13 +281,14 @@ class NumberControl(FieldControl):
         super().__init__(model, key, resets, parent)
         self.line_edit = QLineEdit()
         self.line_edit.setMaximumWidth(110)
+        self.describe(self.line_edit)
         self.editor_row.addWidget(self.line_edit)
         self.slider = None
         if self.spec.low is not None and self.spec.high is not None:
             self.slider = QSlider(Qt.Orientation.Horizontal)
             self.slider.setRange(0, self._slider_steps())
             self.slider.setMinimumWidth(80)
-            self.slider.setToolTip(self.toolTip())
+            self.describe(self.slider)
             self.editor_row.addWidget(self.slider, stretch=1)
             self.slider.valueChanged.connect(lambda position: self.submit(self._slider_value(position)))
         self.show_value(model.get(key))

@@ -45,6 +45,7 @@ class TimeControl(QGroupBox):
         self.span: tuple[float, float] | None = None
         self.slider = QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(0, TIME_STEPS)
+        self.slider.setAccessibleName(self.tr("proper time τ"))
         self.slider.valueChanged.connect(self._on_slider)
         self.label = QLabel()
         self.label.setWordWrap(True)

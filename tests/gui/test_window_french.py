@@ -192,3 +192,30 @@ def test_french_drop_downs_keep_the_scene_values_and_numbers_have_a_decimal_comm
     label = window.observer_panel.time.label.text()
     assert re.fullmatch(r"τ = 0 M   \(curseur de -?\d+,\d+ à -?\d+(,\d+)?\)", label), label
     destroy_now(window)
+
+
+@pytest.mark.parametrize("language", ["en", "fr"])
+def test_every_field_editor_is_reached_by_tab_with_a_name_and_a_description(speak, light_scene, language):
+    """Keyboard and screen reader: each field's editor (and the time slider) takes Tab focus and has
+    an accessible name (a check box: its text) and a description, in the window's language."""
+    from PySide6.QtCore import Qt
+    from PySide6.QtWidgets import QCheckBox, QLineEdit, QSlider
+
+    from relviz.gui.controls import FieldControl, field_label
+    from relviz.gui.window import MainWindow
+
+    speak(language)
+    window = MainWindow(light_scene)
+    controls = window.findChildren(FieldControl)
+    assert {control.key for control in controls} >= set(FIELD_LABELS) - {"observer.tau"}
+    editors = [(control, editor) for control in controls for kind in (QLineEdit, QSlider, QComboBox, QCheckBox)
+               for editor in control.findChildren(kind)]
+    assert len(editors) >= len(controls)
+    for control, editor in editors:
+        assert editor.focusPolicy() & Qt.FocusPolicy.TabFocus, control.key
+        name = editor.text() if isinstance(editor, QCheckBox) else editor.accessibleName()
+        assert name and (isinstance(editor, QCheckBox) or name == field_label(control.spec)), control.key
+        assert editor.accessibleDescription() == control.toolTip() and control.key in control.toolTip()
+    time = window.observer_panel.time
+    assert time.slider.accessibleName() == ("temps propre τ" if language == "fr" else "proper time τ")
+    destroy_now(window)

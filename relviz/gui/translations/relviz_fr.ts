@@ -4,12 +4,12 @@
 <context>
     <name>CameraPanel</name>
     <message>
-        <location filename="../observer_panel.py" line="171"/>
+        <location filename="../observer_panel.py" line="172"/>
         <source>Camera</source>
         <translation>Caméra</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="172"/>
+        <location filename="../observer_panel.py" line="173"/>
         <source>In the view: drag to look around, wheel to zoom.
 Keys: H at the hole, F forward, B backward, A away, S sideways.</source>
         <translation>Dans la vue&#xa0;: faites glisser pour regarder autour de vous, la molette zoome.
@@ -152,42 +152,42 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>angle de visée ψ (°), 180 = le trou</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="55"/>
+        <location filename="../plots.py" line="68"/>
         <source>Flat spacetime: φ∞ = ψ</source>
         <translation>Espace-temps plat&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="57"/>
+        <location filename="../plots.py" line="70"/>
         <source>Light bending off: φ∞ = ψ</source>
         <translation>Déviation de la lumière désactivée&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="58"/>
+        <location filename="../plots.py" line="71"/>
         <source>Deflection at r = {r} M</source>
         <translation>Déviation à r = {r} M</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="71"/>
+        <location filename="../plots.py" line="84"/>
         <source>sky azimuth φ∞ (°)</source>
         <translation>azimut sur le ciel φ∞ (°)</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="76"/>
+        <location filename="../plots.py" line="89"/>
         <source>straight rays: φ∞ = ψ</source>
         <translation>rayons rectilignes&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="77"/>
+        <location filename="../plots.py" line="90"/>
         <source>from our sky</source>
         <translation>depuis notre ciel</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="78"/>
+        <location filename="../plots.py" line="91"/>
         <source>from the other universe</source>
         <translation>depuis l&apos;autre univers</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="93"/>
+        <location filename="../plots.py" line="106"/>
         <source>look angle ψ (°)</source>
         <translation>angle de visée ψ (°)</translation>
     </message>
@@ -898,17 +898,17 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>région</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="136"/>
+        <location filename="../observer_panel.py" line="137"/>
         <source>Motion</source>
         <translation>Mouvement</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="138"/>
+        <location filename="../observer_panel.py" line="139"/>
         <source>The observer measures</source>
         <translation>L&apos;observateur mesure</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="148"/>
+        <location filename="../observer_panel.py" line="149"/>
         <source>Placement on the sky</source>
         <translation>Orientation sur le ciel</translation>
     </message>
@@ -916,12 +916,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>OrbitPlot</name>
     <message>
-        <location filename="../plots.py" line="215"/>
+        <location filename="../plots.py" line="228"/>
         <source>Flat spacetime: no hole to orbit</source>
         <translation>Espace-temps plat&#xa0;: pas de trou autour duquel orbiter</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="216"/>
+        <location filename="../plots.py" line="229"/>
         <source>Orbit seen from above (region {region} now)</source>
         <translation>Orbite vue de dessus (région {region} à présent)</translation>
     </message>
@@ -957,17 +957,17 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PlotsPanel</name>
     <message>
-        <location filename="../plots.py" line="240"/>
+        <location filename="../plots.py" line="253"/>
         <source>Deflection φ∞(ψ)</source>
         <translation>Déviation φ∞(ψ)</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="241"/>
+        <location filename="../plots.py" line="254"/>
         <source>Potential</source>
         <translation>Potentiel</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="242"/>
+        <location filename="../plots.py" line="255"/>
         <source>Orbit</source>
         <translation>Orbite</translation>
     </message>
@@ -975,7 +975,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PotentialPlot</name>
     <message>
-        <location filename="../plots.py" line="175"/>
+        <location filename="../plots.py" line="188"/>
         <source>Effective potential, L = {L} M, E² = {energy_squared}</source>
         <translation>Potentiel effectif, L = {L} M, E² = {energy_squared}</translation>
     </message>
@@ -1001,42 +1001,47 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Temps propre τ</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="58"/>
+        <location filename="../observer_panel.py" line="48"/>
+        <source>proper time τ</source>
+        <translation>temps propre τ</translation>
+    </message>
+    <message>
+        <location filename="../observer_panel.py" line="59"/>
         <source>1×: the whole range in {seconds} s</source>
         <translation>1×&#xa0;: tout l&apos;intervalle en {seconds}&#xa0;s</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="59"/>
+        <location filename="../observer_panel.py" line="60"/>
         <source>playing speed</source>
         <translation>vitesse de lecture</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="62"/>
+        <location filename="../observer_panel.py" line="63"/>
         <source>speed</source>
         <translation>vitesse</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="102"/>
+        <location filename="../observer_panel.py" line="103"/>
         <source>❚❚  Pause</source>
         <translation>❚❚  Pause</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="102"/>
+        <location filename="../observer_panel.py" line="103"/>
         <source>▶  Play</source>
         <translation>▶  Lecture</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="112"/>
+        <location filename="../observer_panel.py" line="113"/>
         <source>no proper-time range on this trajectory ({error})</source>
         <translation>pas d&apos;intervalle de temps propre sur cette trajectoire ({error})</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="119"/>
+        <location filename="../observer_panel.py" line="120"/>
         <source>τ does not change what a static or uniformly moving observer sees</source>
         <translation>τ ne change rien à ce que voit un observateur statique ou en mouvement uniforme</translation>
     </message>
     <message>
-        <location filename="../observer_panel.py" line="125"/>
+        <location filename="../observer_panel.py" line="126"/>
         <source>τ = {tau} M   (slider from {low} to {high})</source>
         <translation>τ = {tau} M   (curseur de {low} à {high})</translation>
     </message>
