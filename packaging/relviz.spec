@@ -5,7 +5,9 @@
 #   relviz      a console program, for `relviz render`, `relviz lesson ... --movie` and the others.
 # relviz's resources go where the wheel puts them (relviz/_shaders, relviz/_lessons, relviz/_data,
 # read from pyproject's package-data, the one list of them), so relviz.resources finds them in the
-# frozen app as in an installed wheel; imageio-ffmpeg's ffmpeg comes with its hook.
+# frozen app as in an installed wheel; imageio-ffmpeg's ffmpeg comes with its hook. The window's
+# translations go beside relviz/gui/i18n.py with their .qm built now (the app has no lrelease).
+import subprocess
 import sys
 import tomllib
 from pathlib import Path
@@ -13,6 +15,7 @@ from pathlib import Path
 from PyInstaller.utils.hooks import collect_submodules
 
 from relviz import __version__
+from relviz.gui.i18n import lrelease_program
 
 ROOT = Path(SPECPATH).parent  # noqa: F821 (SPECPATH: set by PyInstaller)
 setuptools_config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]
@@ -23,6 +26,12 @@ resources = [  # file by file, each in its own sub-folder (lessons/fr/ must not 
     for path in sorted((ROOT / folder).glob(pattern))
 ]
 resources.append((str(ROOT / "LICENSE"), "."))
+compiled = Path(workpath) / "translations"  # noqa: F821 (workpath: set by PyInstaller)
+compiled.mkdir(parents=True, exist_ok=True)
+for ts in sorted((ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts")):
+    qm = compiled / ts.with_suffix(".qm").name
+    subprocess.run([lrelease_program(), "-silent", str(ts), "-qm", str(qm)], check=True)
+    resources += [(str(ts), "relviz/gui/translations"), (str(qm), "relviz/gui/translations")]
 
 analysis = Analysis(  # noqa: F821 (the spec's globals)
     [str(ROOT / "packaging" / "launch.py")],

@@ -537,15 +537,12 @@ def naive_benchmark(view: View, reference, per_pixel) -> list[dict]:
 
 def gl_benchmark(renderer, view: View, reference, per_pixel, px, py) -> list[dict]:
     """The shader's sky directions at the window's pixels, float32 and double, at the grid's pixels."""
-    from relviz.render.precision import forced_precision
-
     rows = []
     cols, rows_index = px.astype(int), py.astype(int)
     from_sky = _from_sky(reference.origin)
     expected = reference.sky_direction @ view.to_sky.T
     for precise in (False, True):
-        with forced_precision(precise):
-            directions, ms = _timed(lambda: renderer.sky_directions(view))
+        directions, ms = _timed(lambda: renderer.sky_directions(view, precise))
         gl = directions[rows_index, cols]
         gl_sky = np.linalg.norm(gl, axis=-1) > 0.5
         both = from_sky & gl_sky

@@ -67,6 +67,8 @@ def test_the_app_holds_relviz_resources_its_ffmpeg_and_the_licence(app):
     (ffmpeg,) = (internal / "imageio_ffmpeg" / "binaries").glob("ffmpeg*")
     assert os.access(ffmpeg, os.X_OK)
     assert (internal / "LICENSE").read_bytes() == (ROOT / "LICENSE").read_bytes()
+    for ts in (ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts"):  # the app has no lrelease
+        assert (internal / "relviz" / "gui" / "translations" / ts.with_suffix(".qm").name).stat().st_size > 0, ts.name
 
 
 def test_the_moved_app_renders_the_opening_scene(app, tmp_path):
@@ -88,6 +90,23 @@ def test_the_moved_windowed_launcher_takes_a_screenshot_of_its_window(app, tmp_p
     assert "wrote s.png (800×600" in done.stdout
     with Image.open(tmp_path / "s.png") as image:
         assert image.size == (800, 600) and not is_blank(np.asarray(image.convert("RGB")))
+
+
+@pytest.mark.skipif(not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")),
+                    reason="the window needs a display (xvfb-run)")
+def test_the_moved_app_speaks_french_from_its_own_translation(app, tmp_path):
+    """The app has no lrelease: its French comes from the .qm built with it. The same scene's window in
+    French differs from the English one (menus, panels) and no warning says it stayed English."""
+    scene = ROOT / "examples" / "scene.toml"
+    shots = {}
+    for language in ("en", "fr"):
+        done = run_app(app, "relviz-app", ["gui", str(scene), "--language", language, "--screenshot",
+                                           f"{language}.png", "--size", "800x600"], tmp_path)
+        assert "English" not in done.stderr, done.stderr
+        with Image.open(tmp_path / f"{language}.png") as image:
+            shots[language] = np.asarray(image.convert("L"), dtype=float)
+    changed = np.abs(shots["fr"] - shots["en"]) > 40
+    assert changed.mean() > 0.002, f"only {changed.mean():.2%} of the window changed in French"
 
 
 @pytest.mark.skipif(os.name == "nt", reason="closes the streams with a POSIX shell")

@@ -66,8 +66,8 @@ def compiled_translation(language: str) -> Path:
     if beside.is_file() and beside.stat().st_mtime >= source.stat().st_mtime:
         return beside
     digest = hashlib.sha256(source.read_bytes()).hexdigest()[:16]
-    cache = Path(QStandardPaths.writableLocation(QStandardPaths.StandardLocation.CacheLocation) or
-                 Path.home() / ".cache" / "relviz") / "translations"
+    cache = Path(QStandardPaths.writableLocation(QStandardPaths.StandardLocation.GenericCacheLocation) or
+                 Path.home() / ".cache") / "relviz" / "translations"
     target = cache / f"relviz_{language}-{digest}.qm"
     if not target.is_file():
         cache.mkdir(parents=True, exist_ok=True)

@@ -60,10 +60,10 @@ class Renderer:
         """What this context cannot draw exactly, one line each (e.g. float32 deep zooms)."""
         return list(self.scene_renderer.notices)
 
-    def sky_directions(self, view: View) -> np.ndarray:
+    def sky_directions(self, view: View, precise: bool | None = None) -> np.ndarray:
         """The shader's sky direction at each pixel centre (see SceneRenderer.sky_directions)."""
         with self.ctx:
-            return self.scene_renderer.sky_directions(view, self.width, self.height)
+            return self.scene_renderer.sky_directions(view, self.width, self.height, precise)
 
     def __exit__(self, *exc) -> None:
         self.close()

@@ -44,9 +44,10 @@ FLOAT32_ZOOM_NOTICE = ("this OpenGL has no double precision (needs GL 4.0 or ARB
                        "misplace the silhouette's edge (docs/bench.md)")
 
 
-def sky_defines(scene: Scene, fp64: bool = True) -> dict[str, object]:
+def sky_defines(scene: Scene, fp64: bool = True, precise: bool | None = None) -> dict[str, object]:
     """The #defines of the sky program for a scene: one variant per combination of switches
-    (``fp64``: whether the context has double precision for the directions of deep zooms)."""
+    (``fp64``: whether the context has double precision for the directions of deep zooms; ``precise``:
+    trace them in double, or float32, whatever relviz.render.precision would choose)."""
     defines: dict[str, object] = {
         "SUPERSAMPLE": int(scene.render.supersample),
         "LINEAR_SCALE": float(LINEAR_SCALE),
@@ -71,7 +72,7 @@ def sky_defines(scene: Scene, fp64: bool = True) -> dict[str, object]:
         defines["MAXIMAL"] = True
     if scene.camera.projection == "stereographic":
         defines["STEREOGRAPHIC"] = True
-    if fp64 and precise_directions(scene):
+    if fp64 and (precise_directions(scene) if precise is None else precise):
         defines["PRECISE_DIRECTIONS"] = True
     return defines
 
@@ -195,10 +196,10 @@ class SceneRenderer:
             self.notices.append(text)
             warnings.warn(text, RenderNotice, stacklevel=3)
 
-    def _sky_program(self, scene: Scene, **extra) -> moderngl.Program:
+    def _sky_program(self, scene: Scene, precise: bool | None = None, **extra) -> moderngl.Program:
         if scene.camera.fov < PRECISE_BELOW_FOV_DEG and not self.profile.fp64:
             self._notice(FLOAT32_ZOOM_NOTICE)
-        return self.program("sky.glsl", {**sky_defines(scene, self.profile.fp64), **extra})
+        return self.program("sky.glsl", {**sky_defines(scene, self.profile.fp64, precise), **extra})
 
     # -- resources -----------------------------------------------------------------------------
     def linear_target(self, width: int, height: int):
@@ -339,13 +340,14 @@ class SceneRenderer:
         data = framebuffer.read(viewport=(STAR_PAD, STAR_PAD, width, height), components=3, dtype="f4")
         return np.frombuffer(data, dtype="f4").reshape(height, width, 3)[::-1].copy()
 
-    def sky_directions(self, view: View, width: int, height: int) -> np.ndarray:
-        """(H, W, 3) sky directions the shader computes at pixel centres (0 where no sky is seen)."""
+    def sky_directions(self, view: View, width: int, height: int, precise: bool | None = None) -> np.ndarray:
+        """(H, W, 3) sky directions the shader computes at pixel centres (0 where no sky is seen), in
+        the precision relviz.render.precision chooses, or double/float32 as ``precise`` says."""
         texture, fbo = self.linear_target(width, height)
         fbo.use()
         self.ctx.disable(moderngl.BLEND)
         self._upload_table(view)
-        program = self._sky_program(view.scene, SUPERSAMPLE=1, OUTPUT_SKY_DIRECTION=True)
+        program = self._sky_program(view.scene, precise, SUPERSAMPLE=1, OUTPUT_SKY_DIRECTION=True)
         self._set_view_uniforms(_uniform_setter(program), view, width, height)
         self.draw_fullscreen(program)
         data = np.frombuffer(texture.read(), dtype="f4").reshape(height, width, 4)

@@ -24,7 +24,6 @@ term εγ alone exceeds the tolerance.
 
 from __future__ import annotations
 
-import contextlib
 
 import numpy as np
 
@@ -37,19 +36,6 @@ LOOK_ANGLE_ERROR = 4e-6  # rad: float32 look angle and edge offsets on llvmpipe 
 REFERENCE_WIDTH = 800  # px across: the window's view, where the hard views are budgeted (docs/bench.md)
 TOLERANCE_PX = 0.05  # the GL–numpy position budget of the hard views (tests/render/test_hard_views.py)
 FOV_DEG = 1.0  # narrower views are traced in double whatever the estimate
-
-_forced: list[bool] = []  # forced_precision's choice, innermost last
-
-
-@contextlib.contextmanager
-def forced_precision(precise: bool):
-    """Within the block every view is traced in double (True) or float32 (False): the bench's GL rows."""
-    _forced.append(bool(precise))
-    try:
-        yield
-    finally:
-        _forced.pop()
-
 
 def float32_error_px(gamma: float, doppler_max: float, fov_deg: float, width: int = REFERENCE_WIDTH) -> float:
     """Expected float32 position error (pixels) of the shader's direction chain (see the module)."""
@@ -98,9 +84,9 @@ def _choices(scene) -> tuple[bool, bool]:
 
 def precise_directions(scene) -> bool:
     """Whether the sky pass traces this scene's directions in double precision (see the module)."""
-    return _forced[-1] if _forced else _choices(scene)[0]
+    return _choices(scene)[0]
 
 
 def precise_star_images(scene) -> bool:
     """Whether the star images come from the float64 reference (see the module)."""
-    return _forced[-1] if _forced else _choices(scene)[1]
+    return _choices(scene)[1]

@@ -10,7 +10,6 @@ from relviz.physics.spacetime import aberrate
 from relviz.render.precision import (
     FLOAT32_ROUNDOFF,
     float32_error_px,
-    forced_precision,
     precise_directions,
     precise_star_images,
 )
@@ -69,8 +68,15 @@ def test_precision_of_views(observer, camera, sky, stars):
     assert precise_star_images(scene) == stars
 
 
-def test_forced_precision_overrides_the_estimate():
-    scene = Scene.from_dict({"observer": {"motion": "static", "r": 2.0 + 1e-6}, "camera": {"look": "away", "fov": 1.0}})
-    with forced_precision(False):
-        assert not precise_directions(scene) and not precise_star_images(scene)
-    assert precise_directions(scene)
+def test_a_forced_precision_overrides_the_estimate_in_the_sky_program():
+    """The bench's GL rows trace a view in each precision, whatever the estimate would choose."""
+    from relviz.render.passes import sky_defines
+
+    deep = Scene.from_dict({"observer": {"motion": "static", "r": 2.0 + 1e-6}, "camera": {"look": "away", "fov": 1.0}})
+    wide = Scene.from_dict({"observer": {"motion": "static", "r": 10.0}, "camera": {"fov": 90.0}})
+    assert precise_directions(deep) and not precise_directions(wide)
+    for scene, chosen in ((deep, True), (wide, False)):
+        assert ("PRECISE_DIRECTIONS" in sky_defines(scene)) == chosen
+        assert "PRECISE_DIRECTIONS" not in sky_defines(scene, precise=False)
+        assert "PRECISE_DIRECTIONS" in sky_defines(scene, precise=True)
+        assert "PRECISE_DIRECTIONS" not in sky_defines(scene, fp64=False, precise=True)  # no doubles to use
