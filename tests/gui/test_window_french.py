@@ -128,14 +128,12 @@ def test_every_field_a_control_edits_has_its_words_and_its_doc():
     assert {value for spec in FIELDS.values() for value in spec.choices or ()} == set(CHOICE_NAMES)
 
 
-def test_every_translation_keeps_its_placeholders_and_none_is_left_unfinished():
-    root = ET.parse(TS_FILE).getroot()
-    unfinished = [message.findtext("source") for message in root.iter("message")
-                  if message.find("translation").get("type") == "unfinished"]
-    assert unfinished == []
-    for context, source, translation in ts_messages():
-        assert translation, (context, source)
-        assert sorted(PLACEHOLDER.findall(translation)) == sorted(PLACEHOLDER.findall(source)), (context, source)
+def test_every_translation_keeps_its_placeholders():
+    """str.format fills the translation: a {name} lost, renamed or added would raise or show wrong
+    (that each is finished: tests/gui/test_translation_files.py)."""
+    changed = [(context, source) for context, source, translation in ts_messages()
+               if sorted(PLACEHOLDER.findall(translation)) != sorted(PLACEHOLDER.findall(source))]
+    assert changed == []
 
 
 @pytest.mark.parametrize("scene_data", [LIGHT_SCENE, MOVING], ids=["static", "free-fall"])
