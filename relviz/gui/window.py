@@ -97,8 +97,8 @@ LOOK_SIDEWAYS = "Look sideways (again: the other side)"  # the viewport's S acti
 
 
 def effect_word(name: str) -> str:
-    """An effect's name (effects_panel.EFFECT_NAMES) in the window's language."""
-    return translate("EffectsPanel", EFFECT_NAMES[name])
+    """An effect's name (effects_panel.EFFECT_NAMES) in the window's language (context "Effect")."""
+    return translate("Effect", EFFECT_NAMES[name])
 
 
 def key_words(text: str, argument=None) -> str:
@@ -515,7 +515,7 @@ class MainWindow(QMainWindow):
             return
         scene = self.model.scene
         active = active_effects(scene.spacetime.mass == 0)
-        self.viewport.set_strip([(f"{number} {effect_word(name)}", getattr(scene.effects, name), name in active)
+        self.viewport.set_strip([(f"{number} {EFFECT_NAMES[name]}", getattr(scene.effects, name), name in active)
                                  for number, name in enumerate(EFFECT_ORDER, start=1)])
 
     def _on_step_shown(self) -> None:
