@@ -14,7 +14,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QLocale, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -173,6 +173,13 @@ def field_tooltip(spec: FieldSpec) -> str:
         key=spec.key, doc=translate("FieldDoc", FIELD_DOCS[spec.key]), allowed=allowed)
 
 
+def typed_number(text: str) -> str:
+    """A number as typed in the window's language, as the scene reads it: "12,5" in French is 12.5
+    (the fields show the scene's own digits, with a point, as a scene file writes them)."""
+    point = QLocale().decimalPoint()
+    return text.replace(point, ".") if point != "." else text
+
+
 def format_value(value: Any) -> str:
     """A number as the text fields show it: short, and exact where it is short."""
     return f"{value:.6g}" if isinstance(value, float) else str(value)
@@ -296,7 +303,7 @@ class NumberControl(FieldControl):
 
     def _submit_text(self) -> None:
         if self.line_edit.text() != format_value(self.model.get(self.key)):
-            self.submit(self.line_edit.text())
+            self.submit(typed_number(self.line_edit.text()))
 
     def submit(self, value: Any) -> bool:
         accepted = super().submit(value)

@@ -217,3 +217,26 @@ def test_every_field_editor_is_reached_by_tab_with_a_name_and_a_description(spea
     time = window.observer_panel.time
     assert time.slider.accessibleName() == ("temps propre τ" if language == "fr" else "proper time τ")
     destroy_now(window)
+
+
+@pytest.mark.parametrize("language", ["en", "fr"])
+def test_a_number_typed_with_the_languages_decimal_sign_is_taken(speak, scene_model, language):
+    """French: "12,5" in the r field puts the observer at r = 12.5; English reads "12,5" as no number."""
+    from relviz.gui.controls import NumberControl
+
+    speak(language)
+    control = NumberControl(scene_model, "observer.r")
+    control.line_edit.setText("12,5")
+    control.line_edit.editingFinished.emit()
+    if language == "fr":
+        assert scene_model.scene.observer.r == 12.5 and control.error_label.isHidden()
+    else:
+        assert scene_model.scene.observer.r == 10.0 and not control.error_label.isHidden()
+    control.deleteLater()
+
+
+@pytest.fixture
+def scene_model(qapp, light_scene):
+    from relviz.gui.model import SceneModel
+
+    return SceneModel(light_scene)

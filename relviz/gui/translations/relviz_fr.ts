@@ -312,7 +312,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../controls.py" line="61"/>
         <source>doppler</source>
-        <translation>effet Doppler</translation>
+        <translation>décalage Doppler</translation>
     </message>
     <message>
         <location filename="../controls.py" line="62"/>
