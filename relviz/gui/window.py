@@ -19,7 +19,7 @@ import time
 from html import escape
 from pathlib import Path
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QRect, Qt, QTimer
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QRect, QSize, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QApplication,
@@ -63,6 +63,7 @@ CAPTION_MARGIN = 24
 CAPTION_MAX_SHARE = 0.25  # of the view's area: the presenting caption never covers more
 MIN_CAPTION_SCALE = 0.5  # the caption's text shrinks to this to keep off what the step labels
 CAPTION_POINTS = (22.0, 17.0)  # the caption's title and text at text scale 1
+HELP_WIDTH, HELP_MARGIN, HELP_SCREEN_SHARE = 640, 8, 0.85  # Help ▸ Mouse and keys: px, px, of the screen's height
 TEXT_SCALES = (0.7, 0.85, 1.0, 1.2, 1.45, 1.75, 2.1)  # Ctrl − / Ctrl + step through these
 PANEL_TEXT_STYLE = "QLabel#stepTitle, QLabel#lessonText {{ font-size: {points:.1f}pt; }}"
 PANEL_TEXT_POINTS = 14.0  # the lesson panel's text at scale 1 (app.STYLE_SHEET)
@@ -107,23 +108,28 @@ def key_words(text: str, argument=None) -> str:
     return words.format(effect=effect_word(argument)) if argument in EFFECT_NAMES else words
 
 
+def key_name(key: str) -> str:
+    """A key as the window's language names it ("Space" → "Espace"; letters stay letters)."""
+    return QKeySequence(key).toString(QKeySequence.SequenceFormat.NativeText)
+
+
 def keys_help() -> str:
     """Help ▸ Mouse and keys: the mouse, the look keys, the view's keys and the presenting keys, from
     the tables the window's shortcuts are made of, in the window's language."""
     def rows(entries) -> str:
-        return "".join(f"<tr><td><b>{' / '.join(escape(key) for key in keys)}</b></td><td>{escape(text)}</td></tr>"
-                       for text, keys in entries)
+        return "".join(f"<tr><td><b>{' / '.join(escape(key_name(key)) for key in keys)}</b></td>"
+                       f"<td>{escape(text)}</td></tr>" for text, keys in entries)
 
     looks = [(translate("Viewport", text), (key,)) for key, text, _look in LOOK_SHORTCUTS]
     looks.append((translate("Viewport", LOOK_SIDEWAYS), ("S",)))
     mouse = translate("MainWindow", "<b>Mouse</b>: drag the view to look around; the wheel zooms (field of view). "
                                     "The line under the view tells where the ray under the cursor comes from.")
     presenting = translate("MainWindow", "<b>Presenting</b> (F5); the keys above still work, but B:")
-    return (f"<p>{mouse}</p><table>{rows(looks)}"
+    return (f"<p>{mouse}</p><table cellpadding='2'>{rows(looks)}"
             f"{rows((key_words(text), keys) for text, keys in WINDOW_KEYS)}"
             f"{rows((key_words(text, argument), keys) for text, keys, _slot, argument in VIEW_KEYS)}</table>"
             f"<p>{presenting}</p>"
-            f"<table>{rows((key_words(text), keys) for text, keys, _slot in PRESENT_KEYS)}</table>")
+            f"<table cellpadding='2'>{rows((key_words(text), keys) for text, keys, _slot in PRESENT_KEYS)}</table>")
 
 
 def read_scene(path: str | Path) -> Scene:
@@ -168,6 +174,40 @@ class PanelExportDialog(QDialog):
         buttons.accepted.connect(self.accept)
         buttons.rejected.connect(self.reject)
         form.addRow(buttons)
+
+
+class KeysHelp(QDialog):
+    """Help ▸ Mouse and keys (keys_help) in a window no taller than the screen leaves: it scrolls
+    where the list is longer (a 1024×768 projector)."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Mouse and keys"))
+        self.text = QLabel(keys_help())
+        self.text.setTextFormat(Qt.TextFormat.RichText)
+        self.text.setWordWrap(True)
+        self.text.setContentsMargins(*(HELP_MARGIN,) * 4)
+        self.area = QScrollArea()
+        self.area.setWidgetResizable(True)
+        self.area.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        self.area.setFrameShape(QScrollArea.Shape.NoFrame)
+        self.area.setWidget(self.text)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
+        buttons.rejected.connect(self.reject)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.area, stretch=1)
+        layout.addWidget(buttons)
+        screen = (parent.screen() if parent is not None else QApplication.primaryScreen()).availableGeometry()
+        self.resize(self.fitting_size(screen.size()))
+
+    def fitting_size(self, screen: QSize) -> QSize:
+        """HELP_WIDTH wide (or the screen's width) and as high as the text, at most HELP_SCREEN_SHARE
+        of the screen's height."""
+        width = min(HELP_WIDTH, screen.width())
+        scroll_bar = self.area.verticalScrollBar().sizeHint().width()
+        chrome = self.sizeHint().height() - self.area.sizeHint().height()
+        height = self.text.heightForWidth(width - scroll_bar - 2 * self.layout().contentsMargins().left()) + chrome
+        return QSize(width, min(height, int(HELP_SCREEN_SHARE * screen.height())))
 
 
 class PresenterNotes(QDialog):
@@ -669,8 +709,7 @@ class MainWindow(QMainWindow):
             self.view_key_actions[keys[0]] = action
         help_menu = self.menuBar().addMenu(self.tr("&Help"))
         help_menu.setObjectName("helpMenu")
-        help_menu.addAction(self.tr("Mouse and keys")).triggered.connect(
-            lambda: QMessageBox.information(self, self.tr("Mouse and keys"), keys_help()))
+        help_menu.addAction(self.tr("Mouse and keys")).triggered.connect(lambda: KeysHelp(self).exec())
         help_menu.addAction(self.tr("About relviz")).triggered.connect(lambda: QMessageBox.about(
             self, self.tr("About relviz"), self.about_text()))
 

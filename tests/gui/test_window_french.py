@@ -11,7 +11,7 @@ import xml.etree.ElementTree as ET
 from html import escape
 
 import pytest
-from PySide6.QtWidgets import QAbstractButton, QComboBox, QGroupBox, QLabel, QWidget
+from PySide6.QtWidgets import QAbstractButton, QApplication, QComboBox, QGroupBox, QLabel, QWidget
 
 from relviz.gui.controls import CHOICE_NAMES, FIELD_DOCS, FIELD_LABELS, ChoiceControl
 from relviz.gui.i18n import TRANSLATIONS, install_translators
@@ -154,7 +154,7 @@ def test_no_english_left_in_the_french_frame(speak, scene_data):
 def test_help_and_about_in_french(speak, light_scene):
     """Help ▸ Mouse and keys and About: no English source of the window's words is left; the keys
     are the same letters."""
-    from relviz.gui.window import PRESENT_KEYS, VIEW_KEYS, MainWindow, keys_help
+    from relviz.gui.window import PRESENT_KEYS, VIEW_KEYS, MainWindow, key_name, keys_help
 
     english_help = keys_help()
     speak("fr")
@@ -167,7 +167,9 @@ def test_help_and_about_in_french(speak, light_scene):
         assert escape(source) not in french_help and source not in about, source
     assert "Souris" in french_help and "À propos" not in about and "trou noir de Schwarzschild" in about
     for _text, keys, *_ in (*VIEW_KEYS, *PRESENT_KEYS):
-        assert all(f"<b>{' / '.join(escape(key) for key in keys)}</b>" in french_help for key in keys)
+        assert f"<b>{' / '.join(escape(key_name(key)) for key in keys)}</b>" in french_help, keys
+    assert "<b>Page suiv / Droite / Espace</b>" in french_help and "<b>Échap</b>" in french_help  # Qt's names
+    assert "<b>P</b>" in french_help and "<b>D</b>" in french_help  # the letters stay
     assert french_help.count("<tr>") == english_help.count("<tr>")
 
 
@@ -240,3 +242,30 @@ def scene_model(qapp, light_scene):
     from relviz.gui.model import SceneModel
 
     return SceneModel(light_scene)
+
+
+@pytest.mark.parametrize("language", ["en", "fr"])
+def test_the_keys_help_fits_the_screen_and_scrolls_to_its_last_line(qapp, speak, light_scene, language):
+    """Help ▸ Mouse and keys on this screen: inside it, and every line of the list on view or reached by
+    scrolling; on a 1024×768 projector it keeps below the screen's height too (in the window's font the
+    list is longer than that: a message box ran off such a screen)."""
+    from PySide6.QtCore import QSize
+
+    from relviz.gui.app import style_application
+    from relviz.gui.window import HELP_SCREEN_SHARE, KeysHelp, MainWindow
+
+    style_application(qapp)
+    speak(language)
+    window = MainWindow(light_scene)
+    help_window = KeysHelp(window)
+    help_window.show()
+    QApplication.processEvents()
+    screen = window.screen().availableGeometry()
+    assert help_window.frameGeometry().height() <= screen.height() and help_window.width() <= screen.width()
+    label, area = help_window.text, help_window.area
+    assert label.height() >= label.heightForWidth(label.width())  # the label itself is not cut
+    assert area.viewport().height() + area.verticalScrollBar().maximum() >= label.height()
+    projector = help_window.fitting_size(QSize(1024, 768))
+    assert projector.height() <= HELP_SCREEN_SHARE * 768 < label.heightForWidth(label.width())
+    help_window.deleteLater()
+    destroy_now(window)
