@@ -99,11 +99,11 @@ def frame_texts(window) -> list[tuple[str, str]]:
     texts += [(f"deflection curve {name}", curve.name()) for name, curve in
               (("straight", plots.deflection.straight), *plots.deflection.curves.items())]
     widgets("presenter's notes", window.notes)
-    from relviz.gui.window import PanelExportDialog
+    from relviz.gui.window import KeysHelp, PanelExportDialog
 
-    dialog = PanelExportDialog(window)
-    widgets("export dialog", dialog)
-    dialog.deleteLater()
+    for name, dialog in (("export dialog", PanelExportDialog(window)), ("keys help", KeysHelp(window))):
+        widgets(name, dialog)
+        dialog.deleteLater()
     return texts
 
 

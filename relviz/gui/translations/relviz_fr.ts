@@ -575,312 +575,319 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     </message>
 </context>
 <context>
+    <name>KeysHelp</name>
+    <message>
+        <location filename="../window.py" line="185"/>
+        <source>Mouse and keys</source>
+        <translation>Souris et touches</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="71"/>
+        <location filename="../window.py" line="72"/>
         <source>Play / pause the step&apos;s animation (proper time where it has none)</source>
         <translation>Lecture / pause de l&apos;animation de l&apos;étape (le temps propre si elle n&apos;en a pas)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="73"/>
+        <location filename="../window.py" line="74"/>
         <source>{effect} on / off</source>
         <translation>{effect}&#xa0;: activer / désactiver</translation>
     </message>
     <message>
-        <location filename="../window.py" line="75"/>
+        <location filename="../window.py" line="76"/>
         <source>All effects off</source>
         <translation>Désactiver tous les effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="76"/>
+        <location filename="../window.py" line="77"/>
         <source>Next effect</source>
         <translation>Effet suivant</translation>
     </message>
     <message>
-        <location filename="../window.py" line="77"/>
+        <location filename="../window.py" line="78"/>
         <source>Divide the view: without / with the effect switched on last</source>
         <translation>Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
     </message>
     <message>
-        <location filename="../window.py" line="79"/>
+        <location filename="../window.py" line="80"/>
         <source>Labels: names at each image, silhouette, Einstein ring, angle scale</source>
         <translation>Étiquettes&#xa0;: noms sur chaque image, silhouette, anneau d&apos;Einstein, échelle des angles</translation>
     </message>
     <message>
-        <location filename="../window.py" line="81"/>
+        <location filename="../window.py" line="82"/>
         <source>Larger caption and panel text</source>
         <translation>Légende et texte des panneaux plus grands</translation>
     </message>
     <message>
-        <location filename="../window.py" line="82"/>
+        <location filename="../window.py" line="83"/>
         <source>Smaller caption and panel text</source>
         <translation>Légende et texte des panneaux plus petits</translation>
     </message>
     <message>
-        <location filename="../window.py" line="83"/>
+        <location filename="../window.py" line="84"/>
         <source>Restart the step</source>
         <translation>Recommencer l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../window.py" line="84"/>
+        <location filename="../window.py" line="85"/>
         <source>Next step</source>
         <translation>Étape suivante</translation>
     </message>
     <message>
-        <location filename="../window.py" line="85"/>
+        <location filename="../window.py" line="86"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../window.py" line="86"/>
+        <location filename="../window.py" line="87"/>
         <source>Caption and effect strip on / off</source>
         <translation>Afficher / masquer la légende et le bandeau des effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="87"/>
+        <location filename="../window.py" line="88"/>
         <source>Blank screen</source>
         <translation>Écran noir</translation>
     </message>
     <message>
-        <location filename="../window.py" line="88"/>
+        <location filename="../window.py" line="89"/>
         <source>Leave the presentation</source>
         <translation>Quitter la présentation</translation>
     </message>
     <message>
-        <location filename="../window.py" line="90"/>
+        <location filename="../window.py" line="91"/>
         <source>Play / pause proper time (while presenting: the next step)</source>
         <translation>Lecture / pause du temps propre (en présentation&#xa0;: l&apos;étape suivante)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="92"/>
+        <location filename="../window.py" line="93"/>
         <source>Hide / show the panels</source>
         <translation>Masquer / afficher les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="93"/>
+        <location filename="../window.py" line="94"/>
         <source>Present</source>
         <translation>Présenter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="94"/>
+        <location filename="../window.py" line="95"/>
         <source>Presenter&apos;s notes: the step&apos;s full text in a window</source>
         <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="119"/>
+        <location filename="../window.py" line="125"/>
         <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
         <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="121"/>
+        <location filename="../window.py" line="127"/>
         <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
         <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
     </message>
     <message>
-        <location filename="../window.py" line="319"/>
+        <location filename="../window.py" line="359"/>
         <source>Move the mouse over the view to read where its light comes from.</source>
         <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="336"/>
+        <location filename="../window.py" line="376"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="337"/>
+        <location filename="../window.py" line="377"/>
         <source>Effects</source>
         <translation>Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="338"/>
+        <location filename="../window.py" line="378"/>
         <source>Observer</source>
         <translation>Observateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="339"/>
+        <location filename="../window.py" line="379"/>
         <source>Plots</source>
         <translation>Tracés</translation>
     </message>
     <message>
-        <location filename="../window.py" line="377"/>
+        <location filename="../window.py" line="417"/>
         <source>Choose a lesson above, or open a scene from the File menu.</source>
         <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="605"/>
+        <location filename="../window.py" line="645"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../window.py" line="607"/>
+        <location filename="../window.py" line="647"/>
         <source>&amp;Open scene (TOML or PNG)...</source>
         <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="608"/>
+        <location filename="../window.py" line="648"/>
         <source>&amp;Save scene...</source>
         <translation>&amp;Enregistrer la scène…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="609"/>
+        <location filename="../window.py" line="649"/>
         <source>&amp;Export view (PNG)...</source>
         <translation>E&amp;xporter la vue (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="610"/>
+        <location filename="../window.py" line="650"/>
         <source>Export effect &amp;panel (PNG)...</source>
         <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="616"/>
+        <location filename="../window.py" line="656"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="619"/>
+        <location filename="../window.py" line="659"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../window.py" line="624"/>
+        <location filename="../window.py" line="664"/>
         <source>Play / pause proper time</source>
         <translation>Lecture / pause du temps propre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="630"/>
+        <location filename="../window.py" line="670"/>
         <source>&amp;Panels</source>
         <translation>&amp;Panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="634"/>
+        <location filename="../window.py" line="674"/>
         <source>Hide / show all panels</source>
         <translation>Masquer / afficher tous les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="640"/>
+        <location filename="../window.py" line="680"/>
         <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
         <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="645"/>
+        <location filename="../window.py" line="685"/>
         <source>&amp;Present (view full screen, caption)</source>
         <translation>P&amp;résenter (vue en plein écran, légende)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="658"/>
+        <location filename="../window.py" line="698"/>
         <source>E&amp;ffects</source>
         <translation>&amp;Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="670"/>
+        <location filename="../window.py" line="710"/>
         <source>&amp;Help</source>
         <translation>A&amp;ide</translation>
     </message>
     <message>
-        <location filename="../window.py" line="672"/>
-        <location filename="../window.py" line="673"/>
+        <location filename="../window.py" line="712"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
     <message>
-        <location filename="../window.py" line="674"/>
-        <location filename="../window.py" line="675"/>
+        <location filename="../window.py" line="713"/>
+        <location filename="../window.py" line="714"/>
         <source>About relviz</source>
         <translation>À propos de relviz</translation>
     </message>
     <message>
-        <location filename="../window.py" line="679"/>
+        <location filename="../window.py" line="718"/>
         <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
         <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
     </message>
     <message>
-        <location filename="../window.py" line="694"/>
+        <location filename="../window.py" line="733"/>
         <source>{path}: cannot open: {error}</source>
         <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="696"/>
+        <location filename="../window.py" line="735"/>
         <source>This scene comes from {file}. Choose a lesson above to start one.</source>
         <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="698"/>
+        <location filename="../window.py" line="737"/>
         <source>Opened {path}</source>
         <translation>{path} ouvert</translation>
     </message>
     <message>
-        <location filename="../window.py" line="703"/>
+        <location filename="../window.py" line="742"/>
         <source>Saved the scene to {path}</source>
         <translation>Scène enregistrée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="709"/>
+        <location filename="../window.py" line="748"/>
         <source>Exported the view to {path}</source>
         <translation>Vue exportée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="723"/>
+        <location filename="../window.py" line="762"/>
         <source>Exported the effect panel to {path}</source>
         <translation>Panneau d&apos;effets exporté dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="726"/>
+        <location filename="../window.py" line="765"/>
         <source>Open scene</source>
         <translation>Ouvrir une scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="727"/>
+        <location filename="../window.py" line="766"/>
         <source>Scenes (*.toml *.png);;All files (*)</source>
         <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="732"/>
+        <location filename="../window.py" line="771"/>
         <source>Save scene</source>
         <translation>Enregistrer la scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="732"/>
+        <location filename="../window.py" line="771"/>
         <source>Scenes (*.toml)</source>
         <translation>Scènes (*.toml)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="737"/>
+        <location filename="../window.py" line="776"/>
         <source>Export view</source>
         <translation>Exporter la vue</translation>
     </message>
     <message>
-        <location filename="../window.py" line="737"/>
-        <location filename="../window.py" line="746"/>
+        <location filename="../window.py" line="776"/>
+        <location filename="../window.py" line="785"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="745"/>
+        <location filename="../window.py" line="784"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="755"/>
+        <location filename="../window.py" line="794"/>
         <source>Could not write {path}: {error}</source>
         <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="783"/>
+        <location filename="../window.py" line="822"/>
         <source>full quality</source>
         <translation>pleine qualité</translation>
     </message>
     <message>
-        <location filename="../window.py" line="783"/>
+        <location filename="../window.py" line="822"/>
         <source>preview at {percent}% resolution</source>
         <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
     </message>
     <message>
-        <location filename="../window.py" line="785"/>
+        <location filename="../window.py" line="824"/>
         <source>{width}×{height}  {quality}  {milliseconds} ms</source>
         <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
     </message>
     <message>
-        <location filename="../window.py" line="787"/>
+        <location filename="../window.py" line="826"/>
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
     </message>
@@ -929,27 +936,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PanelExportDialog</name>
     <message>
-        <location filename="../window.py" line="154"/>
+        <location filename="../window.py" line="160"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="161"/>
+        <location filename="../window.py" line="167"/>
         <source>The view with the effects added one at a time, in teaching order.</source>
         <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="164"/>
+        <location filename="../window.py" line="170"/>
         <source>width of each view (px)</source>
         <translation>largeur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="165"/>
+        <location filename="../window.py" line="171"/>
         <source>height of each view (px)</source>
         <translation>hauteur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="166"/>
+        <location filename="../window.py" line="172"/>
         <source>columns</source>
         <translation>colonnes</translation>
     </message>
@@ -983,12 +990,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PresenterNotes</name>
     <message>
-        <location filename="../window.py" line="180"/>
+        <location filename="../window.py" line="220"/>
         <source>Presenter&apos;s notes</source>
         <translation>Notes du présentateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="199"/>
+        <location filename="../window.py" line="239"/>
         <source>Teacher: {note}</source>
         <translation>Enseignant&#xa0;: {note}</translation>
     </message>
