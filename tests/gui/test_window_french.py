@@ -269,3 +269,19 @@ def test_the_keys_help_fits_the_screen_and_scrolls_to_its_last_line(qapp, speak,
     assert projector.height() <= HELP_SCREEN_SHARE * 768 < label.heightForWidth(label.width())
     help_window.deleteLater()
     destroy_now(window)
+
+
+def test_the_status_lines_in_french(speak, light_scene, tmp_path):
+    """What the status bar says after saving and opening a scene, and the frame line (a decimal comma
+    in the frame rate, no-break spaces before the units)."""
+    from relviz.gui.window import MainWindow
+
+    speak("fr")
+    window = MainWindow(light_scene)
+    path = tmp_path / "scène.toml"
+    window.save_scene(path)
+    assert window.message.text() == f"Scène enregistrée dans {path}"
+    assert window.open_scene(path) and window.message.text() == f"{path} ouvert"
+    assert window._frame_line(1024, 768, False, 0.5, 35.2, 28.46) == \
+        "1024×768  aperçu à 50\u00a0% de la résolution  35\u00a0ms  28,5\u00a0im/s"
+    destroy_now(window)
