@@ -281,7 +281,7 @@ def test_the_status_lines_in_french(speak, light_scene, tmp_path):
     path = tmp_path / "scène.toml"
     window.save_scene(path)
     assert window.message.text() == f"Scène enregistrée dans {path}"
-    assert window.open_scene(path) and window.message.text() == f"{path} ouvert"
+    assert window.open_scene(path) and window.message.text() == f"Scène ouverte\u00a0: {path}"
     assert window._frame_line(1024, 768, False, 0.5, 35.2, 28.46) == \
         "1024×768  aperçu à 50\u00a0% de la résolution  35\u00a0ms  28,5\u00a0im/s"
     destroy_now(window)

@@ -813,7 +813,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../window.py" line="737"/>
         <source>Opened {path}</source>
-        <translation>{path} ouvert</translation>
+        <translation>Scène ouverte&#xa0;: {path}</translation>
     </message>
     <message>
         <location filename="../window.py" line="742"/>
@@ -917,7 +917,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../observer_panel.py" line="149"/>
         <source>Placement on the sky</source>
-        <translation>Orientation sur le ciel</translation>
+        <translation>Position sur le ciel</translation>
     </message>
 </context>
 <context>
@@ -997,7 +997,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../window.py" line="239"/>
         <source>Teacher: {note}</source>
-        <translation>Enseignant&#xa0;: {note}</translation>
+        <translation>Pour l&apos;enseignant&#xa0;: {note}</translation>
     </message>
 </context>
 <context>
