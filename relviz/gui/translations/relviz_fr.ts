@@ -493,7 +493,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <location filename="../controls.py" line="109"/>
         <source>off: view directions are the reference frame&apos;s</source>
-        <translation>désactivée&#xa0;: les directions de visée sont celles du référentiel de référence</translation>
+        <translation>désactivée&#xa0;: les directions de visée sont celles de l&apos;observateur de référence</translation>
     </message>
     <message>
         <location filename="../controls.py" line="110"/>
