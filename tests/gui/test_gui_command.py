@@ -19,7 +19,7 @@ def test_no_command_and_gui_both_open_the_window(monkeypatch):
     assert cli.main(["gui", "--lesson", "02_light_bending", "--step", "2", "--size", "900x600"]) == 0
     assert calls[0] == ((None,), {"lesson": None, "step": None, "size": None, "screenshot": None,
                                   "measure_fps": None, "present": False, "full_resolution": False,
-                                  "divided": False, "labels": False, "language": "en"})
+                                  "divided": False, "labels": False, "language": None})
     assert calls[1][1]["lesson"] == "02_light_bending" and calls[1][1]["step"] == 2
     assert calls[1][1]["size"] == (900, 600)
     assert cli.main(["gui", "--full-resolution"]) == 0 and calls[2][1]["full_resolution"] is True

@@ -236,4 +236,4 @@ def test_an_unknown_language_is_one_line_naming_the_option():
     done = subprocess.run([sys.executable, "-m", "relviz", "gui", "--language", "xx"], capture_output=True,
                           text=True, timeout=120)
     assert done.returncode == 2 and done.stderr.strip().splitlines() == [
-        "relviz gui: error: --language: no lessons in 'xx'; there are: en, fr"]
+        "relviz gui: error: --language: relviz has no 'xx'; it has: en, fr"]
