@@ -61,12 +61,16 @@ class Curve:
     points: np.ndarray  # (N, 2)
     angle_deg: float | tuple[float, float]  # a scale ring's angle, or a curve's range of angles from the hole
 
+    def angle_text(self, written=lambda value: f"{value:.1f}") -> str:
+        """Its angle from the hole, "4.2°", or its range where it varies by 0.1° or more (the
+        numbers ``written`` as given: with a decimal point by default)."""
+        low, high = self.angle_deg if isinstance(self.angle_deg, tuple) else (self.angle_deg, self.angle_deg)
+        return f"{written(low)}°" if high - low < 0.1 else f"{written(low)}–{written(high)}°"
+
     @property
     def text(self) -> str:
-        """The curve's name and its angle from the hole (its range, where it varies by 0.1° or more)."""
-        low, high = self.angle_deg if isinstance(self.angle_deg, tuple) else (self.angle_deg, self.angle_deg)
-        angle = f"{low:.1f}°" if high - low < 0.1 else f"{low:.1f}–{high:.1f}°"
-        return f"{self.name}, {angle} from the hole"
+        """The curve's name and its angle from the hole."""
+        return f"{self.name}, {self.angle_text()} from the hole"
 
 
 def _pixels(view: View, n_p, width: int, height: int):

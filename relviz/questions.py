@@ -49,12 +49,44 @@ class QuestionError(ValueError):
         super().__init__(f"{field}: {message}")
 
 
+# What a verdict says, before the lesson's explanation or hint ({value}: the number given, {answer}:
+# the right one with its unit); the window shows them in its language (relviz/gui/lesson_panel.py).
+VERDICT_WORDS = (
+    "Choose one of the answers.", "Right.", "Not quite.", "Give a number.", "Give a number in {unit}.",
+    "Right: {answer}.", "Not quite: {value} is too high. Try again.", "Not quite: {value} is too low. Try again.",
+    "It is not in the view just now: restart the step.", "Found it.", "Not there.",
+)
+
+
+def plain_number(value: float) -> str:
+    """A number as the lessons write it (3.1, 0.354): the shortest of ``format(value, "g")``."""
+    return f"{value:g}"
+
+
 @dataclass(frozen=True)
 class Verdict:
-    """The outcome of an answer or a click: right or not, and what to tell the student."""
+    """The outcome of an answer or a click: right or not, and what to tell the student: ``words``
+    (one of VERDICT_WORDS) filled with ``values``, then the lesson's explanation or hint."""
 
     right: bool
-    text: str
+    words: str
+    explanation: str = ""
+    values: tuple[tuple[str, float | str], ...] = ()  # {answer} gets ``unit``; strings go in as they are
+    unit: str = ""
+
+    def said(self, words: str | None = None, written=plain_number) -> str:
+        """The verdict as told: ``words`` (default: the English ones) filled with the values, each
+        number ``written`` (e.g. with a decimal comma), then the explanation."""
+        filled = (self.words if words is None else words).format(**{
+            name: value if isinstance(value, str) else
+            with_unit(value, self.unit, written) if name == "answer" else written(value)
+            for name, value in self.values})
+        return f"{filled} {self.explanation}" if self.explanation else filled
+
+    @property
+    def text(self) -> str:
+        """The verdict in English (the command line, the worksheets, the tests)."""
+        return self.said()
 
 
 @dataclass(frozen=True)
@@ -73,10 +105,12 @@ class Question:
     def numeric(self) -> bool:
         return not self.choices
 
-    def answer_text(self) -> str:
-        """The right answer as the student reads it: the choice, or the number with its unit."""
+    def answer_text(self, written=plain_number) -> str:
+        """The right answer as the student reads it: the choice, or the number with its unit (the
+        numbers ``written`` as given)."""
         if self.numeric:
-            return f"{with_unit(self.answer, self.unit)} (±{NO_BREAK}{with_unit(self.tolerance, self.unit)})"
+            return (f"{with_unit(self.answer, self.unit, written)} "
+                    f"(±{NO_BREAK}{with_unit(self.tolerance, self.unit, written)})")
         return self.choices[self.answer]
 
     def judge(self, given: Any) -> Verdict:
@@ -85,21 +119,23 @@ class Question:
             if isinstance(given, bool) or not isinstance(given, int) or not 0 <= given < len(self.choices):
                 return Verdict(False, "Choose one of the answers.")
             right = given == self.answer
-            return Verdict(right, ("Right. " if right else "Not quite. ") + self.explain[given])
+            return Verdict(right, "Right." if right else "Not quite.", self.explain[given])
         value = _number(given)
         if value is None:
-            return Verdict(False, f"Give a number{' in ' + self.unit if self.unit else ''}.")
+            return Verdict(False, "Give a number in {unit}." if self.unit else "Give a number.",
+                           values=(("unit", self.unit),))
         if abs(value - self.answer) <= self.tolerance:
-            return Verdict(True, f"Right: {with_unit(self.answer, self.unit)}. {self.explain[0]}")
-        side = "high" if value > self.answer else "low"
-        return Verdict(False, f"Not quite: {value:g} is too {side}. Try again.")
+            return Verdict(True, "Right: {answer}.", self.explain[0], (("answer", self.answer),), self.unit)
+        return Verdict(False, "Not quite: {value} is too high. Try again." if value > self.answer
+                       else "Not quite: {value} is too low. Try again.", values=(("value", value),))
 
 
-def with_unit(value: float, unit: str) -> str:
-    """A number and its unit that never break apart: "3.1 M" with a no-break space, "19.3°" joined."""
+def with_unit(value: float, unit: str, written=plain_number) -> str:
+    """A number and its unit that never break apart: "3.1 M" with a no-break space, "19.3°" joined
+    (the number ``written`` as given: the lessons' way by default)."""
     if not unit:
-        return f"{value:g}"
-    return f"{value:g}{NO_BREAK if unit[0].isalnum() else ''}{unit}"
+        return written(value)
+    return f"{written(value)}{NO_BREAK if unit[0].isalnum() else ''}{unit}"
 
 
 @dataclass(frozen=True)
@@ -132,9 +168,9 @@ class Task:
         else:
             target = self.target(view, width, height)
             if target is None:
-                return Verdict(False, "It is not in the view just now: restart the step. " + self.hint)
+                return Verdict(False, "It is not in the view just now: restart the step.", self.hint)
             found = math.hypot(x - target[0], y - target[1]) <= self.tolerance
-        return Verdict(True, "Found it. " + self.explain) if found else Verdict(False, "Not there. " + self.hint)
+        return Verdict(True, "Found it.", self.explain) if found else Verdict(False, "Not there.", self.hint)
 
     def _curve_near(self, view: View, x: float, y: float, width: int, height: int) -> bool:
         """Does the ring φ∞ = kπ, or the boundary between two origins, pass within ``tolerance`` of

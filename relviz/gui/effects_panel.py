@@ -9,21 +9,32 @@ one when on, so that both states read on the dark background (and on a projector
 
 from __future__ import annotations
 
+from PySide6.QtCore import QT_TRANSLATE_NOOP
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
 
 from relviz.gui.controls import BoolControl, FieldGroup
+from relviz.gui.i18n import translate
 from relviz.gui.model import SceneModel
-from relviz.render.panel import EFFECT_LABELS
 from relviz.scene import EFFECT_ORDER, SceneError
 
-EFFECT_NAMES = {name: label[:1].upper() + label[1:] for name, label in EFFECT_LABELS.items()}  # "Light bending"
+# The effects' names in the window (relviz.render.panel.EFFECT_LABELS, capitalised: the headless
+# figures keep theirs in English), and what each does; shown through effect_name / effect_explanation.
+EFFECT_NAMES = {
+    "aberration": QT_TRANSLATE_NOOP("Effect", "Aberration"),
+    "doppler": QT_TRANSLATE_NOOP("Effect", "Doppler shift"),
+    "intensity": QT_TRANSLATE_NOOP("Effect", "Intensity"),
+    "lensing": QT_TRANSLATE_NOOP("Effect", "Light bending"),
+    "gravitational_shift": QT_TRANSLATE_NOOP("Effect", "Gravitational shift"),
+    "amplification": QT_TRANSLATE_NOOP("Effect", "Amplification"),
+}
 EFFECT_EXPLANATIONS = {
-    "aberration": "Your motion crowds the sky toward where you are going.",
-    "doppler": "Light ahead of you turns bluer, light behind you redder.",
-    "intensity": "Beaming: brightness follows the shift as (1 + z)⁻⁴; off, only colours change.",
-    "lensing": "Light rays bend: the black silhouette, the Einstein ring, ghost images.",
-    "gravitational_shift": "Light falling toward the hole gains energy and turns bluer.",
-    "amplification": "Lensing focuses starlight: each star image is brightened by f.",
+    "aberration": QT_TRANSLATE_NOOP("Effect", "Your motion crowds the sky toward where you are going."),
+    "doppler": QT_TRANSLATE_NOOP("Effect", "Light ahead of you turns bluer, light behind you redder."),
+    "intensity": QT_TRANSLATE_NOOP("Effect", "Beaming: brightness follows the shift as (1 + z)⁻⁴; off, only "
+                                             "colours change."),
+    "lensing": QT_TRANSLATE_NOOP("Effect", "Light rays bend: the black silhouette, the Einstein ring, ghost images."),
+    "gravitational_shift": QT_TRANSLATE_NOOP("Effect", "Light falling toward the hole gains energy and turns bluer."),
+    "amplification": QT_TRANSLATE_NOOP("Effect", "Lensing focuses starlight: each star image is brightened by f."),
 }
 SPACETIME_KEYS = ("spacetime.mass", "spacetime.extension", "spacetime.white_hole_temperature")
 SKY_KEYS = ("sky.background", "sky.stars", "sky.star_magnitude_limit", "sky.temperature")
@@ -41,13 +52,23 @@ QCheckBox:disabled { color: #6d727c; }
 """
 
 
+def effect_name(name: str) -> str:
+    """An effect's name in the window's language ("Light bending")."""
+    return translate("Effect", EFFECT_NAMES[name])
+
+
+def effect_explanation(name: str) -> str:
+    """What an effect does, in one line, in the window's language."""
+    return translate("Effect", EFFECT_EXPLANATIONS[name])
+
+
 def spacetime_kind(spacetime) -> str:
     """What the spacetime is now, in words (the line under the spacetime group's title)."""
     if spacetime.mass == 0:
-        return "Flat, no black hole"
+        return translate("EffectsPanel", "Flat, no black hole")
     if spacetime.extension == "maximal":
-        return "Eternal black hole"
-    return "Black hole from collapse"
+        return translate("EffectsPanel", "Eternal black hole")
+    return translate("EffectsPanel", "Black hole from collapse")
 
 
 def active_effects(flat: bool) -> tuple[str, ...]:
@@ -73,7 +94,7 @@ class EffectsPanel(QWidget):
         self.model = model
         layout = QVBoxLayout(self)
         buttons = QHBoxLayout()
-        self.all_off_button = QPushButton("All off")
+        self.all_off_button = QPushButton(self.tr("All off"))
         self.all_off_button.clicked.connect(self.all_off)
         self.next_button = QPushButton()
         self.next_button.setObjectName("primary")
@@ -85,21 +106,21 @@ class EffectsPanel(QWidget):
         layout.addLayout(buttons)
         self.switches: dict[str, BoolControl] = {}
         for number, name in enumerate(EFFECT_ORDER, start=1):
-            switch = BoolControl(model, f"effects.{name}", text=f"{number}. {EFFECT_NAMES[name]}")
+            switch = BoolControl(model, f"effects.{name}", text=f"{number}. {effect_name(name)}")
             switch.check_box.setObjectName("effectSwitch")
-            explanation = QLabel(EFFECT_EXPLANATIONS[name])
+            explanation = QLabel(effect_explanation(name))
             explanation.setObjectName("explanation")
             explanation.setWordWrap(True)
             switch.layout().insertWidget(1, explanation)
             self.switches[name] = switch
             layout.addWidget(switch)
-        self.spacetime = FieldGroup("Spacetime", model, SPACETIME_KEYS)
+        self.spacetime = FieldGroup(self.tr("Spacetime"), model, SPACETIME_KEYS)
         self.spacetime_kind = QLabel()  # under the short title, wrapping: a long title is cut at 1024×768
         self.spacetime_kind.setObjectName("spacetimeKind")
         self.spacetime_kind.setWordWrap(True)
         self.spacetime.form.insertRow(0, self.spacetime_kind)
-        self.sky = FieldGroup("Sky", model, SKY_KEYS)
-        self.display = FieldGroup("Display", model, DISPLAY_KEYS)
+        self.sky = FieldGroup(self.tr("Sky"), model, SKY_KEYS)
+        self.display = FieldGroup(self.tr("Display"), model, DISPLAY_KEYS)
         for group in (self.spacetime, self.sky, self.display):
             layout.addWidget(group)
         layout.addStretch(1)
@@ -138,11 +159,11 @@ class EffectsPanel(QWidget):
         for name, switch in self.switches.items():
             inert = self.flat and name in FLAT_SPACE_INERT
             switch.setEnabled(not inert)
-            switch.check_box.setToolTip("No black hole in flat spacetime: nothing for this effect to act on"
+            switch.check_box.setToolTip(self.tr("No black hole in flat spacetime: nothing for this effect to act on")
                                         if inert else switch.toolTip())
         changes = next_effects(self.model.scene.effects, self.flat)
         if len(changes) > 1:
-            self.next_button.setText("Start again: all off  ▸")
+            self.next_button.setText(self.tr("Start again: all off") + "  ▸")
         else:
             name = next(iter(changes)).partition(".")[2]
-            self.next_button.setText(f"Next: {EFFECT_NAMES[name]}  ▸")
+            self.next_button.setText(self.tr("Next: {effect}").format(effect=effect_name(name)) + "  ▸")

@@ -14,7 +14,7 @@ import functools
 import html
 import re
 
-from PySide6.QtCore import QSettings, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QSettings, Qt, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QButtonGroup,
@@ -37,6 +37,7 @@ from PySide6.QtWidgets import (
 )
 
 from relviz.glossary import GLOSSARY_SCHEME, glossary_term, keep_together, narration_html, term_html
+from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.gui.player import Player
 from relviz.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
@@ -115,9 +116,27 @@ def _scrolling(widget: QWidget) -> QScrollArea:
     return area
 
 
+# relviz.questions.VERDICT_WORDS, gathered for the translation (a test holds the two lists together)
+TRANSLATED_VERDICTS = (
+    QT_TRANSLATE_NOOP("Verdict", "Choose one of the answers."), QT_TRANSLATE_NOOP("Verdict", "Right."),
+    QT_TRANSLATE_NOOP("Verdict", "Not quite."), QT_TRANSLATE_NOOP("Verdict", "Give a number."),
+    QT_TRANSLATE_NOOP("Verdict", "Give a number in {unit}."), QT_TRANSLATE_NOOP("Verdict", "Right: {answer}."),
+    QT_TRANSLATE_NOOP("Verdict", "Not quite: {value} is too high. Try again."),
+    QT_TRANSLATE_NOOP("Verdict", "Not quite: {value} is too low. Try again."),
+    QT_TRANSLATE_NOOP("Verdict", "It is not in the view just now: restart the step."),
+    QT_TRANSLATE_NOOP("Verdict", "Found it."), QT_TRANSLATE_NOOP("Verdict", "Not there."),
+)
+
+
+def shown_number(value: float) -> str:
+    """A number of a question as the student reads it (the lessons' digits, the window's decimal sign)."""
+    return number(value, "g")
+
+
 def verdict_text(verdict: Verdict) -> str:
-    """The outcome as shown: a mark and the words (never colour alone)."""
-    return f"{RIGHT_MARK if verdict.right else WRONG_MARK}  {keep_together(verdict.text)}"
+    """The outcome as shown, in the window's language: a mark and the words (never colour alone)."""
+    words = translate("Verdict", verdict.words)
+    return f"{RIGHT_MARK if verdict.right else WRONG_MARK}  {keep_together(verdict.said(words, shown_number))}"
 
 
 class AskingBox(QFrame):
@@ -151,15 +170,17 @@ class QuestionBox(AskingBox):
     answered = Signal(bool)  # right or not
 
     def __init__(self, number: int, question: Question, done: bool, parent=None):
-        super().__init__("question", f"Question {number}. {question.prompt}", parent)
+        super().__init__("question", self.tr("Question {number}. {prompt}").format(number=number,
+                                                                                    prompt=question.prompt), parent)
         self.question = question
         layout = self.box
         self.choices = QButtonGroup(self)
         self.number = QLineEdit()
         row = QHBoxLayout()
         if question.numeric:
-            self.number.setPlaceholderText(f"a number{' in ' + question.unit if question.unit else ''}")
-            self.number.setAccessibleName(f"Answer to question {number}")
+            self.number.setPlaceholderText(self.tr("a number in {unit}").format(unit=question.unit)
+                                           if question.unit else self.tr("a number"))
+            self.number.setAccessibleName(self.tr("Answer to question {number}").format(number=number))
             self.number.returnPressed.connect(self.check)
             row.addWidget(self.number, stretch=1)
             if question.unit:
@@ -167,24 +188,26 @@ class QuestionBox(AskingBox):
         else:
             for index, choice in enumerate(question.choices):
                 button = QRadioButton()  # its words in a label beside it, which wraps (a button's does not)
-                button.setAccessibleName(f"Question {number}, answer {chr(ord('A') + index)}: {choice}")
+                button.setAccessibleName(self.tr("Question {number}, answer {letter}: {choice}").format(
+                    number=number, letter=chr(ord("A") + index), choice=choice))
                 self.choices.addButton(button, index)
                 line = QHBoxLayout()
                 line.addWidget(button, alignment=Qt.AlignmentFlag.AlignTop)
                 line.addWidget(ChoiceLabel(keep_together(choice), button), stretch=1)
                 layout.addLayout(line)
-        self.check_button = QPushButton("Check")
-        self.check_button.setAccessibleName(f"Check the answer to question {number}")
+        self.check_button = QPushButton(self.tr("Check"))
+        self.check_button.setAccessibleName(self.tr("Check the answer to question {number}").format(number=number))
         self.check_button.clicked.connect(self.check)
         row.addStretch(0 if question.numeric else 1)
         row.addWidget(self.check_button)
         layout.addLayout(row)
         self.outcome = _label(name="outcome")
-        self.outcome.setAccessibleName(f"Outcome of question {number}")
+        self.outcome.setAccessibleName(self.tr("Outcome of question {number}").format(number=number))
         layout.addWidget(self.outcome)
         self.outcome.setVisible(done)
         if done:
-            self.outcome.setText(f"{RIGHT_MARK}  Answered before: {keep_together(question.answer_text())}.")
+            self.outcome.setText(f"{RIGHT_MARK}  " + self.tr("Answered before: {answer}.").format(
+                answer=keep_together(question.answer_text(shown_number))))
 
     def check(self) -> Verdict:
         """Judge what is entered or chosen, show the outcome, and announce it."""
@@ -201,11 +224,12 @@ class TaskBox(AskingBox):
     """One find-it task: its prompt and the outcome of the last click on the view."""
 
     def __init__(self, number: int, task: Task, done: bool, parent=None):
-        super().__init__("task", f"Find it {number}. {task.prompt} (click on the view)", parent)
+        super().__init__("task", self.tr("Find it {number}. {prompt} (click on the view)").format(
+            number=number, prompt=task.prompt), parent)
         self.task = task
         self.found = done
-        self.outcome = _label(f"{RIGHT_MARK}  Found before." if done else "", "outcome")
-        self.outcome.setAccessibleName(f"Outcome of find-it task {number}")
+        self.outcome = _label(f"{RIGHT_MARK}  " + self.tr("Found before.") if done else "", "outcome")
+        self.outcome.setAccessibleName(self.tr("Outcome of find-it task {number}").format(number=number))
         self.outcome.setVisible(done)
         self.box.addWidget(self.outcome)
 
@@ -220,6 +244,7 @@ class LessonPanel(QWidget):
     questions and find-it tasks, the teacher notes, restart the step, reset the progress."""
 
     step_shown = Signal(str, int)  # lesson name, step index (0-based)
+    step_spoken = Signal(str)  # the lesson and step shown, in words for a screen reader ("" with no lesson)
 
     def __init__(self, model: SceneModel, player: Player, parent=None):
         super().__init__(parent)
@@ -235,12 +260,12 @@ class LessonPanel(QWidget):
         self.chooser = ElidedComboBox()
         self.chooser.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.chooser.setMinimumContentsLength(12)
-        self.chooser.setAccessibleName("Lesson")
-        self.chooser.setAccessibleDescription("Choose a lesson; it opens where you left it")
+        self.chooser.setAccessibleName(self.tr("Lesson"))
+        self.chooser.setAccessibleDescription(self.tr("Choose a lesson; it opens where you left it"))
         self.names = lesson_names()
         self.language = "en"
         self._list_lessons()
-        self.chooser.setPlaceholderText("Choose a lesson")
+        self.chooser.setPlaceholderText(self.tr("Choose a lesson"))
         self.chooser.activated.connect(lambda index: self.show_lesson(self.names[index],
                                                                       self.progress.resume_step(self.names[index])))
         self.step_title = _label(name="stepTitle")
@@ -249,15 +274,15 @@ class LessonPanel(QWidget):
         self.text.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse
                                           | Qt.TextInteractionFlag.LinksAccessibleByMouse
                                           | Qt.TextInteractionFlag.LinksAccessibleByKeyboard)
-        self.text.setAccessibleName("Step text")
+        self.text.setAccessibleName(self.tr("Step text"))
         self.text.linkActivated.connect(self.show_term)
         self.term = _label(name="glossaryEntry", rich=True)
-        self.term.setAccessibleName("Glossary entry")
+        self.term.setAccessibleName(self.tr("Glossary entry"))
         self.term.hide()
         self.teacher = _label(name="teacherNote")
-        self.teacher.setAccessibleName("Teacher note")
+        self.teacher.setAccessibleName(self.tr("Teacher note"))
         self.done_label = _label(name="explanation")
-        self.done_label.setAccessibleName("Progress in this lesson")
+        self.done_label.setAccessibleName(self.tr("Progress in this lesson"))
         content = QWidget()  # the questions tab: progress, questions, tasks
         self.asking = QVBoxLayout(content)
         self.asking.addWidget(self.done_label)
@@ -266,31 +291,33 @@ class LessonPanel(QWidget):
         asking_area.setObjectName("panelScroll")  # it scrolls; the narration shows whole
         teacher_area.setObjectName("panelScroll")
         self.tabs = QTabWidget()  # the narration keeps the panel's whole height in its own tab
-        self.tabs.addTab(_scrolling(self.text), "Text")
-        self.tabs.addTab(asking_area, "Questions")
-        self.tabs.addTab(teacher_area, "Teacher")
+        self.tabs.addTab(_scrolling(self.text), self.tr("Text"))
+        self.tabs.addTab(asking_area, self.tr("Questions"))
+        self.tabs.addTab(teacher_area, self.tr("Teacher"))
         self.tabs.setTabVisible(TEACHER_TAB, False)
-        self.tabs.setAccessibleName("Step text, questions and teacher notes")
-        self.previous_button = self._button("◀  Previous", "Previous step", lambda: self.show_step(self.step_index - 1))
-        self.next_button = self._button("Next  ▶", "Next step", lambda: self.show_step(self.step_index + 1))
+        self.tabs.setAccessibleName(self.tr("Step text, questions and teacher notes"))
+        self.previous_button = self._button("◀  " + self.tr("Previous"), self.tr("Previous step"),
+                                            lambda: self.show_step(self.step_index - 1))
+        self.next_button = self._button(self.tr("Next") + "  ▶", self.tr("Next step"),
+                                        lambda: self.show_step(self.step_index + 1))
         self.next_button.setObjectName("primary")
-        self.play_button = self._button("", "Play the step's animation", self.toggle_animation)
+        self.play_button = self._button("", self.tr("Play the step's animation"), self.toggle_animation)
         player.playing_changed.connect(self._label_play_button)
         self.restart_button = QToolButton()  # a tool button: it fits the tabs' row
         self.restart_button.setText("↺")
-        self.restart_button.setAccessibleName("Restart this step from its start")
-        self.restart_button.setToolTip("Restart step")
+        self.restart_button.setAccessibleName(self.tr("Restart this step from its start"))
+        self.restart_button.setToolTip(self.tr("Restart step"))
         self.restart_button.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.restart_button.clicked.connect(lambda _checked=False: self.show_step(self.step_index))
-        self.teacher_action = QAction("Teacher notes", self)
+        self.teacher_action = QAction(self.tr("Teacher notes"), self)
         self.teacher_action.setCheckable(True)
         self.teacher_action.toggled.connect(lambda _on: self._show_teacher())
-        self.reset_action = QAction("Reset progress (forget every answer, task and step done)", self)
+        self.reset_action = QAction(self.tr("Reset progress (forget every answer, task and step done)"), self)
         self.reset_action.triggered.connect(lambda _checked=False: self.reset_progress())
         more = QToolButton()  # in the tabs' row, which has room: the narration keeps the height
         more.setText("⋯")
-        more.setAccessibleName("More: teacher notes, reset progress")
-        more.setToolTip("Teacher notes, reset progress")
+        more.setAccessibleName(self.tr("More: teacher notes, reset progress"))
+        more.setToolTip(self.tr("Teacher notes, reset progress"))
         more.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         more.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         menu = QMenu(more)
@@ -315,11 +342,16 @@ class LessonPanel(QWidget):
         layout.addWidget(self.tabs, stretch=1)
         layout.addWidget(self.term)
 
+    def step_heading(self, index: int, count: int, title: str) -> str:
+        """ "Step 2 of 5:  The silhouette" (index 0-based), in the window's language."""
+        return self.tr("Step {number} of {count}:  {title}").format(number=index + 1, count=count, title=title)
+
     def _list_lessons(self) -> None:
         self.chooser.clear()
         for name in self.names:
             lesson = self._lesson(name)
-            self.chooser.addItem(lesson.title if isinstance(lesson, Lesson) else f"{name} (cannot be read)")
+            self.chooser.addItem(lesson.title if isinstance(lesson, Lesson)
+                                 else self.tr("{name} (cannot be read)").format(name=name))
 
     def _lesson(self, name: str) -> Lesson | LessonError:
         """A shipped lesson in the panel's language (English where it has no translation)."""
@@ -329,8 +361,8 @@ class LessonPanel(QWidget):
         return translated_lesson(name, self.language)
 
     def set_language(self, language: str) -> None:
-        """Show the lessons in ``language`` (relviz.lessons.languages(); the window's own words stay
-        English: see docs/lessons.md, "Other languages")."""
+        """Show the lessons in ``language`` (relviz.lessons.languages(); the window's own words are
+        in the language of the translator installed: relviz.gui.i18n)."""
         self.language = language
         self._list_lessons()
         if self.lesson is not None:
@@ -342,12 +374,13 @@ class LessonPanel(QWidget):
         button.clicked.connect(lambda _checked=False: slot())
         return button
 
-    def show_no_lesson(self, text: str, title: str = "No lesson") -> None:
-        """No lesson is open (the scene came from elsewhere, or the lesson cannot be read)."""
+    def show_no_lesson(self, text: str, title: str = "") -> None:
+        """No lesson is open (the scene came from elsewhere, or the lesson cannot be read); the
+        title "No lesson" by default."""
         self.lesson = None
         self.chooser.setCurrentIndex(-1)  # shows "Choose a lesson"
         self.chooser.setToolTip("")
-        self.step_title.setText(title)
+        self.step_title.setText(title or self.tr("No lesson"))
         self.text.setTextFormat(Qt.TextFormat.PlainText)
         self.text.setText(text)
         self._ask(None)
@@ -356,12 +389,13 @@ class LessonPanel(QWidget):
         self.restart_button.setEnabled(False)
         self.play_button.hide()
         self.done_label.clear()
+        self.step_spoken.emit("")
 
     def show_lesson(self, name: str, step_index: int = 0) -> None:
         """Open a shipped lesson at one of its steps (0-based); an unreadable lesson shows its error."""
         lesson = self._lesson(name)
         if isinstance(lesson, LessonError):
-            self.show_no_lesson(str(lesson), "This lesson cannot be read")
+            self.show_no_lesson(str(lesson), self.tr("This lesson cannot be read"))
             self.chooser.setCurrentIndex(self.names.index(name))
             return
         self.chooser.setCurrentIndex(self.names.index(name))
@@ -387,7 +421,7 @@ class LessonPanel(QWidget):
         self.waiting = waiting
         self.progress.seen(self.lesson.name, index)
         count = len(self.lesson.steps)
-        self.step_title.setText(breakable(f"Step {index + 1} of {count}:  {step.title}"))
+        self.step_title.setText(breakable(self.step_heading(index, count, step.title)))
         self._show_text(step)
         self._ask(step)
         self.previous_button.setEnabled(index > 0)
@@ -397,17 +431,19 @@ class LessonPanel(QWidget):
         self._label_play_button(False)
         self._save_progress()
         self.step_shown.emit(self.lesson.name, index)
+        self.step_spoken.emit(self.tr("{lesson}, step {number} of {count}: {title}.").format(
+            lesson=self.lesson.title, number=index + 1, count=count, title=step.title))
 
     def _show_text(self, step: Step) -> None:
         self.text.setTextFormat(Qt.TextFormat.RichText)
         if self.waiting:
-            self.text.setText("<i>Predict first: answer the question below. The step's view and its text "
-                              "follow your answer.</i>")
+            self.text.setText("<i>" + html.escape(self.tr("Predict first: answer the question below. The step's "
+                                                          "view and its text follow your answer.")) + "</i>")
         else:
             # the glossary is English: its links only in English text
             self.text.setText(narration_html(step.text, links=self.language == "en", link_colour=LINK_COLOUR))
         self.term.hide()
-        self.teacher.setText(step.teacher or "No teacher note for this step.")
+        self.teacher.setText(step.teacher or self.tr("No teacher note for this step."))
         self.tabs.setCurrentIndex(QUESTIONS_TAB if self.waiting else TEXT_TAB)
 
     def _ask(self, step: Step | None) -> None:
@@ -482,7 +518,7 @@ class LessonPanel(QWidget):
     def _label_questions_tab(self) -> None:
         """The questions tab, with how many questions and tasks the step has; hidden when none."""
         count = len(self.questions) + len(self.tasks)
-        self.tabs.setTabText(QUESTIONS_TAB, f"Questions ({count})")
+        self.tabs.setTabText(QUESTIONS_TAB, self.tr("Questions ({count})").format(count=count))
         self.tabs.setTabVisible(QUESTIONS_TAB, count > 0)
 
     def teacher_note(self) -> str:
@@ -505,8 +541,10 @@ class LessonPanel(QWidget):
         done = self.progress.of(self.lesson.name)
         asked = sum(len(step.questions) for step in self.lesson.steps)
         tasks = sum(len(step.tasks) for step in self.lesson.steps)
-        self.done_label.setText(f"Done in this lesson: {len(done.steps)} of {len(self.lesson.steps)} steps seen, "
-                                f"{len(done.questions)} of {asked} questions, {len(done.tasks)} of {tasks} tasks.")
+        self.done_label.setText(self.tr("Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} "
+                                        "questions, {found} of {tasks} tasks.").format(
+            seen=len(done.steps), steps=len(self.lesson.steps), answered=len(done.questions), questions=asked,
+            found=len(done.tasks), tasks=tasks))
 
     def caption(self) -> tuple[str, str]:
         """The step's title and narration as plain text (for the presentation's caption);
@@ -524,4 +562,6 @@ class LessonPanel(QWidget):
     def _label_play_button(self, playing: bool) -> None:
         step = self.lesson.steps[self.step_index] if self.lesson is not None else None
         if step is not None and step.animation is not None:
-            self.play_button.setText("❚❚  Pause" if playing else f"▶  Play ({step.animation.seconds:g} s)")
+            seconds = number(step.animation.seconds, "g")
+            self.play_button.setText("❚❚  " + self.tr("Pause") if playing else
+                                     "▶  " + self.tr("Play ({seconds} s)").format(seconds=seconds))

@@ -2,7 +2,9 @@
 be drawn over it): the labels (L: names at each image, the silhouette's edge and the Einstein ring as
 curves, the angle scale from the centre), the divided view's divider and the titles of its halves
 (D), the presentation's effect strip, caption and blank screen. Positions come from relviz.labels
-(device pixels); the painter works in logical pixels."""
+(device pixels); the painter works in logical pixels. The names are drawn in the window's language
+(relviz.labels and relviz.named_sky keep English ones for the headless figures; star names are the
+IAU's in every language)."""
 
 from __future__ import annotations
 
@@ -10,11 +12,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from PySide6.QtCore import QPoint, QPointF, QRectF, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QPoint, QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen
 
-from relviz.labels import ViewLabels
+from relviz.gui.i18n import number, translate
+from relviz.labels import Curve, ImageLabel, ViewLabels
 from relviz.named_sky import RING, SILHOUETTE
+from relviz.render.panel import effects_on
 
 STRIP_HEIGHT = 34  # logical px of the effect strip, margins included
 STRIP_MARGIN = 8
@@ -23,6 +27,59 @@ LABEL_RADIUS = 7.0  # px: the circle round each labelled image
 CURVE_COLOURS = {SILHOUETTE: "#ff6a5a", RING: "#5ad2ff"}
 LABEL_COLOUR, SCALE_COLOUR = "#ffe066", "#c8ccd6"
 ON_COLOUR, OFF_COLOUR, INERT_COLOUR = "#3d7bd9", "#2a2d35", "#1d1f24"
+# The names drawn on the sky that are not a star's (relviz.named_sky.SKY_PLACES and CURVES)
+SKY_NAMES = (
+    QT_TRANSLATE_NOOP("SkyName", "LMC"), QT_TRANSLATE_NOOP("SkyName", "SMC"),
+    QT_TRANSLATE_NOOP("SkyName", "Galactic centre"), QT_TRANSLATE_NOOP("SkyName", "north pole"),
+    QT_TRANSLATE_NOOP("SkyName", "south pole"), QT_TRANSLATE_NOOP("SkyName", "silhouette"),
+    QT_TRANSLATE_NOOP("SkyName", "Einstein ring"),
+)
+# The effects in running text ("without light bending": relviz.render.panel.EFFECT_LABELS)
+EFFECT_WORDS = {
+    "aberration": QT_TRANSLATE_NOOP("EffectInText", "aberration"),
+    "doppler": QT_TRANSLATE_NOOP("EffectInText", "Doppler shift"),
+    "intensity": QT_TRANSLATE_NOOP("EffectInText", "intensity"),
+    "lensing": QT_TRANSLATE_NOOP("EffectInText", "light bending"),
+    "gravitational_shift": QT_TRANSLATE_NOOP("EffectInText", "gravitational shift"),
+    "amplification": QT_TRANSLATE_NOOP("EffectInText", "amplification"),
+}
+
+
+def sky_name(name: str) -> str:
+    """A name drawn on the sky in the window's language (a star's IAU name as it is)."""
+    return translate("SkyName", name) if name in SKY_NAMES else name
+
+
+def effect_words(name: str) -> str:
+    """An effect named inside a sentence ("light bending"), in the window's language."""
+    return translate("EffectInText", EFFECT_WORDS[name])
+
+
+def image_text(image: ImageLabel) -> str:
+    """An image's label: the name, and for a ghost its image number (k + 1) (ImageLabel.text)."""
+    return sky_name(image.name) if image.order == 0 else f"{sky_name(image.name)} ({image.order + 1})"
+
+
+def curve_text(curve: Curve) -> str:
+    """A curve's label: its name and its angle from the hole (Curve.text), in the window's language."""
+    return translate("Overlay", "{name}, {angle} from the hole").format(
+        name=sky_name(curve.name), angle=curve.angle_text(lambda value: number(value, ".1f")))
+
+
+def scale_text(ring: Curve) -> str:
+    """An angle-scale ring's angle from the view's centre ("15°")."""
+    return f"{number(ring.angle_deg, 'g')}°"
+
+
+def half_titles(scene, effect: str) -> list[tuple[str, str]]:
+    """(title, detail) of the divided view's halves, in the window's language
+    (relviz.render.panel.divided_labels): "without light bending" / "with light bending", and the
+    other effects both halves have on."""
+    others = [effect_words(name) for name in effects_on(scene) if name != effect]
+    detail = translate("Overlay", "also on: {effects}").format(effects=", ".join(others)) if others else \
+        translate("Overlay", "no other effect on")
+    return [(translate("Overlay", "without {effect}").format(effect=effect_words(effect)), detail),
+            (translate("Overlay", "with {effect}").format(effect=effect_words(effect)), detail)]
 
 
 @dataclass
@@ -83,7 +140,7 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         painter.drawPath(_path(ring.points, ratio, dx))
         top = ring.points[np.nanargmin(ring.points[:, 1])] if np.isfinite(ring.points[:, 1]).any() else None
         if top is not None and top[1] >= 0:
-            _boxed_text(painter, top[0] / ratio + dx + 2, top[1] / ratio, ring.name, small, SCALE_COLOUR)
+            _boxed_text(painter, top[0] / ratio + dx + 2, top[1] / ratio, scale_text(ring), small, SCALE_COLOUR)
             painter.setBrush(Qt.BrushStyle.NoBrush)
     for curve in labels.curves:
         colour = CURVE_COLOURS[curve.name]
@@ -95,9 +152,10 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         if len(where):  # the silhouette's name at its upper right, the ring's at its lower right: clear of
             # each other, of the strip (top) and of the caption (bottom)
             corner = where[np.argmax(where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1])]
-            text_width = QFontMetricsF(small).horizontalAdvance(curve.text) + 8
+            text = curve_text(curve)
+            text_width = QFontMetricsF(small).horizontalAdvance(text) + 8
             x = min(corner[0] / ratio + dx + 4, dx + width / ratio - text_width)
-            _boxed_text(painter, x, corner[1] / ratio + 4, curve.text, small, colour)
+            _boxed_text(painter, x, corner[1] / ratio + 4, text, small, colour)
     name_font = _font(10, bold=True)
     metrics = QFontMetricsF(name_font)
     taken: list[QRectF] = []
@@ -106,10 +164,11 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         painter.setPen(QPen(QColor(LABEL_COLOUR), 1.5))
         painter.setBrush(Qt.BrushStyle.NoBrush)
         painter.drawEllipse(QPointF(x, y), LABEL_RADIUS, LABEL_RADIUS)
-        where = QRectF(x + LABEL_RADIUS + 2, y - LABEL_RADIUS - 8, metrics.horizontalAdvance(image.text) + 8,
+        text = image_text(image)
+        where = QRectF(x + LABEL_RADIUS + 2, y - LABEL_RADIUS - 8, metrics.horizontalAdvance(text) + 8,
                        metrics.height() + 4)
         if not any(where.intersects(box) for box in taken):  # a crowded image keeps its circle only
-            taken.append(_boxed_text(painter, where.x(), where.y(), image.text, name_font, LABEL_COLOUR))
+            taken.append(_boxed_text(painter, where.x(), where.y(), text, name_font, LABEL_COLOUR))
 
 
 def paint_halves(painter: QPainter, halves: list[tuple[str, str]], width: float, height: float,
@@ -123,9 +182,20 @@ def paint_halves(painter: QPainter, halves: list[tuple[str, str]], width: float,
         _boxed_text(painter, x, box.bottom() + 2, detail, _font(10), "#c8ccd6")
 
 
+def strip_font(texts, width: float, struck: bool = False) -> QFont:
+    """The badges' bold font: STRIP_POINTS, smaller where the row would be wider than the view
+    (longer names in another language), down to half that."""
+    gap_and_padding = 6.0 * (len(texts) - 1) + 18.0 * len(texts) + 2 * STRIP_MARGIN
+    advance = sum(QFontMetricsF(_font(STRIP_POINTS, bold=True)).horizontalAdvance(text) for text in texts)
+    room = max(width - gap_and_padding, 1.0)
+    font = _font(STRIP_POINTS * float(np.clip(room / max(advance, 1.0), 0.5, 1.0)), bold=True)
+    font.setStrikeOut(struck)
+    return font
+
+
 def strip_badges(texts, width: float, y: float) -> list[QRectF]:
     """Where the effect strip's badges go (logical px): one row, centred across the view at height y."""
-    metrics = QFontMetricsF(_font(STRIP_POINTS, bold=True))
+    metrics = QFontMetricsF(strip_font(texts, width))
     gap = 6.0
     widths = [metrics.horizontalAdvance(text) + 18 for text in texts]
     x = max(STRIP_MARGIN, (width - sum(widths) - gap * (len(widths) - 1)) / 2)
@@ -138,12 +208,14 @@ def strip_badges(texts, width: float, y: float) -> list[QRectF]:
 
 def paint_strip(painter: QPainter, badges: list[tuple[str, bool, bool]], width: float, y: float) -> None:
     """The effects as badges in one row across the view at height y: lit when on, dim where they
-    cannot act (flat spacetime)."""
-    painter.setFont(_font(STRIP_POINTS, bold=True))
-    for (text, on, active), box in zip(badges, strip_badges([badge[0] for badge in badges], width, y)):
+    cannot act (flat spacetime); an effect that is off is struck through (not told by colour alone)."""
+    texts = [badge[0] for badge in badges]
+    lit, struck = strip_font(texts, width), strip_font(texts, width, struck=True)
+    for (text, on, active), box in zip(badges, strip_badges(texts, width, y)):
         painter.setPen(QPen(QColor("#9cc2ff" if on else "#5a606c"), 1.5))
         painter.setBrush(QColor(ON_COLOUR if on else OFF_COLOUR if active else INERT_COLOUR))
         painter.drawRoundedRect(box, 5, 5)
+        painter.setFont(lit if on else struck)
         painter.setPen(QColor("#ffffff" if on else "#8d929c" if active else "#555a63"))
         painter.drawText(box, Qt.AlignmentFlag.AlignCenter, text)
 

@@ -12,19 +12,23 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from PySide6.QtCore import QT_TRANSLATE_NOOP
 
+from relviz.gui.i18n import number, translate
 from relviz.labels import angle_from_centre, angle_from_hole
 from relviz.physics.camera import pixel_to_direction
 from relviz.physics.optics import trace
 from relviz.physics.rays import ORIGIN_NAMES
 from relviz.view import View
 
-ORIGIN_WORDS = {
-    "sky": "our sky",
-    "other-sky": "the other universe (region III)",
-    "white-hole": "the white hole",
-    "horizon": "the horizon (the star that collapsed)",
+ORIGIN_WORDS = {  # "from …": where a ray comes from (relviz.physics.rays.ORIGIN_NAMES)
+    "sky": QT_TRANSLATE_NOOP("RayReadout", "from our sky"),
+    "other-sky": QT_TRANSLATE_NOOP("RayReadout", "from the other universe (region III)"),
+    "white-hole": QT_TRANSLATE_NOOP("RayReadout", "from the white hole"),
+    "horizon": QT_TRANSLATE_NOOP("RayReadout", "from the horizon (the star that collapsed)"),
 }
+SEPARATOR = "   ·   "
+
 
 
 @dataclass(frozen=True)
@@ -42,53 +46,65 @@ class RayReadout:
     impact_parameter: float
     flat: bool = False  # flat spacetime: one sky, straight rays, a kinetic shift only
     from_centre_deg: float = math.nan  # the ray's angle from the view's centre (camera frame)
-    from_hole_deg: float = math.nan  # ... and from where the observer sees the hole (nan: flat)  # flat spacetime: one sky, straight rays, a kinetic shift only
+    from_hole_deg: float = math.nan  # ... and from where the observer sees the hole (nan: flat)
 
     def angles(self) -> list[str]:
         """The angles the narration quotes: from the view's centre, and from the hole."""
-        parts = [f"{self.from_centre_deg:.2f}° from the centre"] if math.isfinite(self.from_centre_deg) else []
+        parts = []
+        if math.isfinite(self.from_centre_deg):
+            parts.append(translate("RayReadout", "{angle}° from the centre").format(
+                angle=number(self.from_centre_deg, ".2f")))
         if math.isfinite(self.from_hole_deg):
-            parts.append(f"{self.from_hole_deg:.2f}° from the hole")
+            parts.append(translate("RayReadout", "{angle}° from the hole").format(
+                angle=number(self.from_hole_deg, ".2f")))
         return parts
 
     def text(self) -> str:
-        """The readout in one line, as the window shows it."""
+        """The readout in one line, as the window shows it (in its language, numbers with its decimal sign)."""
+        shift, amplification = number(self.one_plus_z, ".4g"), number(self.amplification, ".4g")
         if self.flat:  # one sky, straight rays: no image order, no gravitational part, φ∞ = ψ
-            return "   ·   ".join(["from the sky (flat spacetime: straight rays)",
-                                   f"1 + z = {self.one_plus_z:.4g} (Doppler)", f"f = {self.amplification:.4g}",
-                                   *self.angles()])
-        parts = [f"from {ORIGIN_WORDS[self.origin]}"]
+            return SEPARATOR.join([translate("RayReadout", "from the sky (flat spacetime: straight rays)"),
+                                   translate("RayReadout", "1 + z = {shift} (Doppler)").format(shift=shift),
+                                   f"f = {amplification}", *self.angles()])
+        parts = [translate("RayReadout", ORIGIN_WORDS[self.origin])]
         if self.image_order >= 0:
-            parts.append("direct image" if self.image_order == 0 else f"ghost image of order {self.image_order}")
+            parts.append(translate("RayReadout", "direct image") if self.image_order == 0 else
+                         translate("RayReadout", "ghost image of order {order}").format(order=self.image_order))
         if math.isfinite(self.one_plus_z):
-            parts.append(f"1 + z = {self.one_plus_z:.4g} (gravitational {self.one_plus_z_grav:.4g}"
-                         f" × kinetic {self.one_plus_z_kin:.4g})")
-            parts.append(f"f = {self.amplification:.4g}")
+            parts.append(translate("RayReadout", "1 + z = {shift} (gravitational {gravitational} × kinetic {kinetic})")
+                         .format(shift=shift, gravitational=number(self.one_plus_z_grav, ".4g"),
+                                 kinetic=number(self.one_plus_z_kin, ".4g")))
+            parts.append(f"f = {amplification}")
         else:
-            parts.append("no light arrives")
+            parts.append(translate("RayReadout", "no light arrives"))
         parts += self.angles()
-        parts.append(f"look angle ψ = {self.look_angle_deg:.2f}° (free fall)")
+        parts.append(translate("RayReadout", "look angle ψ = {angle}° (free fall)").format(
+            angle=number(self.look_angle_deg, ".2f")))
         if math.isfinite(self.phi_inf_deg):
-            parts.append(f"φ∞ = {self.phi_inf_deg:.2f}°")
-        return "   ·   ".join(parts)
+            parts.append(f"φ∞ = {number(self.phi_inf_deg, '.2f')}°")
+        return SEPARATOR.join(parts)
 
 
 def observer_readouts(view: View) -> dict[str, str]:
     """What the observer measures, in words: its r, speed and γ relative to the effects frame (the
     static observer outside the horizon, the free-falling one inside) and its region. In flat
-    spacetime only the speed and γ, relative to the sky's rest frame: there is no r and no region."""
+    spacetime only the speed and γ, relative to the sky's rest frame: there is no r and no region.
+    In the window's language, numbers with its decimal sign."""
     observer = view.observer
-    speed = float(np.linalg.norm(observer.velocity_in_effects_frame))
-    gamma = f"{observer.gamma_in_effects_frame:.4f}"
+    speed = number(float(np.linalg.norm(observer.velocity_in_effects_frame)), ".4f")
+    gamma = number(observer.gamma_in_effects_frame, ".4f")
     if observer.flat:
-        return {"speed": f"{speed:.4f} c relative to the sky's rest frame", "γ": gamma}
+        return {"speed": translate("ObserverReadout", "{speed} c relative to the sky's rest frame").format(speed=speed),
+                "γ": gamma}
     region = view.state.region if view.state is not None else "I"
-    reference = "the free-falling observer" if region == "II" else "the static observer"
+    inside = region == "II"
     return {
-        "r": f"{observer.r:.4g} M",
-        "speed": f"{speed:.4f} c relative to {reference}",
+        "r": f"{number(observer.r, '.4g')} M",
+        "speed": (translate("ObserverReadout", "{speed} c relative to the free-falling observer") if inside else
+                  translate("ObserverReadout", "{speed} c relative to the static observer")).format(speed=speed),
         "γ": gamma,
-        "region": f"{region} ({'inside' if region == 'II' else 'outside'} the horizon)",
+        "region": (translate("ObserverReadout", "{region} (inside the horizon)") if inside else
+                   translate("ObserverReadout", "{region} (outside the horizon)")).format(region=region),
     }
 
 

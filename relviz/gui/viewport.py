@@ -25,21 +25,22 @@ from dataclasses import dataclass
 
 import moderngl
 import numpy as np
-from PySide6.QtCore import QPoint, QPointF, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QPoint, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QImage, QKeyEvent, QKeySequence, QMouseEvent, QPainter, QWheelEvent
 from PySide6.QtOpenGL import QOpenGLWindow
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
+from relviz.gui.i18n import translate
 from relviz.gui.model import SceneModel, one_line
-from relviz.gui.overlay import Overlay, paint_labels, paint_overlay
+from relviz.gui.overlay import Overlay, effect_words, half_titles, paint_labels, paint_overlay
 from relviz.gui.readout import RayReadout, probe_pixel
 from relviz.labels import ViewLabels, view_labels
 from relviz.physics.camera import MAX_FOV
 from relviz.render.context import GL_FLOOR
 from relviz.render.gl import read_rgb
 from relviz.render.passes import SceneRenderer
-from relviz.render.panel import divided_labels, divided_scenes
-from relviz.scene import Scene, SceneError
+from relviz.render.panel import divided_scenes, effects_on
+from relviz.scene import EFFECT_ORDER, Scene, SceneError
 from relviz.view import View
 
 REFINE_DELAY_MS = 250
@@ -48,8 +49,10 @@ MIN_PREVIEW_SCALE = 0.5
 ZOOM_PER_WHEEL_STEP = 1.15
 CLICK_SLOP = 3  # pixels a press may move and still be a click (a find-it answer), not a drag
 MIN_FOV = 1.0
-LOOK_SHORTCUTS = (("H", "Look at the hole", "hole"), ("F", "Look forward", "forward"),
-                  ("B", "Look backward", "backward"), ("A", "Look away from the hole", "away"))
+LOOK_SHORTCUTS = (("H", QT_TRANSLATE_NOOP("Viewport", "Look at the hole"), "hole"),
+                  ("F", QT_TRANSLATE_NOOP("Viewport", "Look forward"), "forward"),
+                  ("B", QT_TRANSLATE_NOOP("Viewport", "Look backward"), "backward"),
+                  ("A", QT_TRANSLATE_NOOP("Viewport", "Look away from the hole"), "away"))
 SIDE_LOOKS = ("right", "left")
 
 
@@ -61,6 +64,19 @@ def preview_scene(scene: Scene) -> Scene:
 def star_limit(scene: Scene) -> float | None:
     """The faintest V magnitude of the stars a scene draws; None without stars."""
     return scene.sky.star_magnitude_limit if scene.sky.stars else None
+
+
+def effects_description(scene: Scene) -> str:
+    """The effect switches in words, for a screen reader: "Effects on: aberration, Doppler shift;
+    off: intensity, …" in the window's language."""
+    on = effects_on(scene)
+    if not on:
+        return translate("Viewport", "Every effect is off.")
+    if len(on) == len(EFFECT_ORDER):
+        return translate("Viewport", "Every effect is on.")
+    return translate("Viewport", "Effects on: {on}; off: {off}.").format(
+        on=", ".join(effect_words(name) for name in on),
+        off=", ".join(effect_words(name) for name in EFFECT_ORDER if name not in on))
 
 
 def wrap_degrees(angle: float) -> float:
@@ -207,6 +223,10 @@ class Viewport(QWidget):
         layout.addWidget(container)
         self.setFocusProxy(container)  # focus on the view goes to its window (its keys, above)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.container = container
+        self.step_words = ""  # the lesson step shown, for the screen reader (set_step_words)
+        for widget in (self, container):  # the container takes the focus: a screen reader names it
+            widget.setAccessibleName(self.tr("View of the sky"))
         self._set_cursor(Qt.CursorShape.OpenHandCursor)
         self._ctx: moderngl.Context | None = None
         self._renderer: SceneRenderer | None = None
@@ -232,11 +252,13 @@ class Viewport(QWidget):
         self.look_actions: list[QAction] = []
         for key, text, look in LOOK_SHORTCUTS:
             self._add_look_action(key, text, lambda look=look: self.look(look))
-        self._add_look_action("S", "Look sideways (again: the other side)", self.look_sideways)
+        self._add_look_action("S", QT_TRANSLATE_NOOP("Viewport", "Look sideways (again: the other side)"),
+                              self.look_sideways)
         model.changed.connect(self._on_scene_changed)
+        self._describe()
 
     def _add_look_action(self, key: str, text: str, slot) -> None:
-        action = QAction(text, self)
+        action = QAction(translate("Viewport", text), self)
         action.setShortcut(QKeySequence(key))
         action.triggered.connect(lambda _checked=False: slot())
         self.addAction(action)
@@ -273,6 +295,18 @@ class Viewport(QWidget):
     def doneCurrent(self) -> None:
         self.surface.doneCurrent()
 
+    def set_step_words(self, words: str) -> None:
+        """The lesson step shown, in words ("" without one): the start of the view's description."""
+        self.step_words = words
+        self._describe()
+
+    def _describe(self) -> None:
+        """The view's accessible description (a screen reader speaks it; Qt sends its event when it
+        changes): the step shown and the effect switches."""
+        description = " ".join(part for part in (self.step_words, effects_description(self.model.scene)) if part)
+        for widget in (self, self.container):
+            widget.setAccessibleDescription(description)
+
     def set_overlay(self, caption: tuple[QPoint, QImage] | None, blank: bool, caption_at_top: bool = False) -> None:
         """What the view paints over the scene: a caption image at a point (logical pixels), or
         nothing; and, when ``blank``, black over everything."""
@@ -308,7 +342,7 @@ class Viewport(QWidget):
             return [(view, 0, width)]
         if self._halves is None or self._halves[0] is not view:
             self._halves = (view, [View.from_scene(scene) for scene in divided_scenes(view.scene, self.divided)])
-            self.overlay.halves = divided_labels(view.scene, self.divided)
+            self.overlay.halves = half_titles(view.scene, self.divided)
         half = width // 2
         left, right = self._halves[1]
         return [(left, 0, half), (right, half, width - half)]
@@ -436,7 +470,9 @@ class Viewport(QWidget):
     def resizeGL(self, _width: int, _height: int) -> None:
         self._start_preview()
 
-    def _on_scene_changed(self, _keys) -> None:
+    def _on_scene_changed(self, keys) -> None:
+        if any(key.startswith("effects.") for key in keys):
+            self._describe()
         self._start_preview()
         self.update()
         self._probe_again()

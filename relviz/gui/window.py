@@ -39,7 +39,7 @@ from PySide6.QtWidgets import (
 )
 
 from relviz import __version__
-from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects
+from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects, effect_name
 from relviz.gui.lesson_panel import LessonPanel
 from relviz.gui.model import SceneModel, one_line
 from relviz.gui.observer_panel import CameraPanel, ObserverPanel
@@ -346,6 +346,7 @@ class MainWindow(QMainWindow):
         self.model.refused.connect(lambda error: self.show_message(str(error)))
         self.model.changed.connect(self._on_model_changed)
         self.lesson_panel.step_shown.connect(lambda _name, _index: self._on_step_shown())
+        self.lesson_panel.step_spoken.connect(self.viewport.set_step_words)  # the view's screen-reader description
         self._on_model_changed(frozenset({"title"}))
         self.lesson_panel.show_no_lesson("Choose a lesson above, or open a scene from the File menu.")
 
@@ -488,7 +489,7 @@ class MainWindow(QMainWindow):
             return
         scene = self.model.scene
         active = active_effects(scene.spacetime.mass == 0)
-        self.viewport.set_strip([(f"{number} {EFFECT_NAMES[name]}", getattr(scene.effects, name), name in active)
+        self.viewport.set_strip([(f"{number} {effect_name(name)}", getattr(scene.effects, name), name in active)
                                  for number, name in enumerate(EFFECT_ORDER, start=1)])
 
     def _on_step_shown(self) -> None:
