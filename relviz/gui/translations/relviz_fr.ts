@@ -305,7 +305,7 @@
     <message>
         <location filename="../lesson_panel.py" line="544"/>
         <source>Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} questions, {found} of {tasks} tasks.</source>
-        <translation>Fait dans cette leçon : {seen} étapes vues sur {steps}, {answered} questions sur {questions}, {found} tâches sur {tasks}.</translation>
+        <translation>Fait dans cette leçon : étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="566"/>
