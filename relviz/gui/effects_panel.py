@@ -4,12 +4,15 @@ Below the switches: the spacetime (M = 0 is flat), the sky and the display, one 
 In flat spacetime the switches of the black hole's effects (light bending, the gravitational shift,
 amplification) have nothing to act on: they are greyed out and "next effect" skips them, and the
 spacetime shows no extension or white hole. Check boxes draw an outlined box when off and a filled
-one when on, so that both states read on the dark background (and on a projector).
+one with a check mark when on, so that both states read on the dark background (and on a projector),
+and not by colour alone.
 """
 
 from __future__ import annotations
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP
+from pathlib import Path
+
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
 
 from relviz.gui.controls import BoolControl, FieldGroup
@@ -40,16 +43,17 @@ SPACETIME_KEYS = ("spacetime.mass", "spacetime.extension", "spacetime.white_hole
 SKY_KEYS = ("sky.background", "sky.stars", "sky.star_magnitude_limit", "sky.temperature")
 DISPLAY_KEYS = ("render.exposure", "render.amplification_map", "render.supersample")
 FLAT_SPACE_INERT = ("lensing", "gravitational_shift", "amplification")  # no hole: nothing to act on
+CHECK_MARK = Path(__file__).resolve().parent / "icons" / "check.svg"
 CHECK_BOX_STYLE = """
 QCheckBox::indicator { width: 18px; height: 18px; border: 2px solid #aeb6c6; border-radius: 3px;
                        background: #1a1c21; }
 QCheckBox::indicator:hover { border-color: #ffffff; }
-QCheckBox::indicator:checked { background: #3d7bd9; border-color: #9cc2ff; }
+QCheckBox::indicator:checked { background: #3d7bd9; border-color: #9cc2ff; image: url("CHECK_MARK"); }
 QCheckBox::indicator:disabled { border-color: #4a4f59; background: #23262d; }
 QCheckBox::indicator:checked:disabled { background: #3a4353; }
 QCheckBox#effectSwitch::indicator { width: 22px; height: 22px; }
 QCheckBox:disabled { color: #6d727c; }
-"""
+""".replace("CHECK_MARK", CHECK_MARK.as_posix())
 
 
 def effect_name(name: str) -> str:
@@ -93,7 +97,6 @@ class EffectsPanel(QWidget):
         super().__init__(parent)
         self.model = model
         layout = QVBoxLayout(self)
-        buttons = QHBoxLayout()
         self.all_off_button = QPushButton(self.tr("All off"))
         self.all_off_button.clicked.connect(self.all_off)
         self.next_button = QPushButton()
@@ -101,8 +104,10 @@ class EffectsPanel(QWidget):
         self.next_button.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Fixed)
         self.next_button.setMinimumWidth(150)  # its text changes: it must not widen the panel
         self.next_button.clicked.connect(self.next_effect)
+        layout.addWidget(self.next_button)  # a row of its own: "Suivant : Décalage gravitationnel" is long
+        buttons = QHBoxLayout()
         buttons.addWidget(self.all_off_button)
-        buttons.addWidget(self.next_button, stretch=1)
+        buttons.addStretch(1)
         layout.addLayout(buttons)
         self.switches: dict[str, BoolControl] = {}
         for number, name in enumerate(EFFECT_ORDER, start=1):

@@ -450,6 +450,7 @@ class LessonPanel(QWidget):
         """Replace the questions and tasks shown by those of the step (none for None)."""
         for box in self.questions + self.tasks:
             self.asking.removeWidget(box)
+            box.hide()  # at once: it is deleted only when the event loop next runs
             box.deleteLater()
         self.questions, self.tasks = [], []
         if step is None or self.lesson is None:

@@ -7,7 +7,9 @@ height for a button (its size hint is the text plus the style's frame), a label 
 by heightForWidth), a list's shown entry (the lesson chooser ends a long title in "…" by design)
 and a tab; the title's advance for a group box. A widget clipped by the widgets
 around it counts as cut too, except inside a side panel's own scroll area (the panel scrolls); the
-lesson's narration must show whole, with no scrolling, for every step of every lesson.
+lesson's narration must show whole, with no scrolling, for every step of every lesson. The window
+is measured in English and in French (its own words from relviz_fr.ts, lessons 00–03 from lessons/fr;
+the other lessons' steps stay English in a French window).
 """
 
 from __future__ import annotations
@@ -17,19 +19,45 @@ from PySide6.QtCore import QPoint, QRect
 from PySide6.QtWidgets import QAbstractButton, QApplication, QDockWidget, QGroupBox, QComboBox, QLabel, QStyle, QStyleOptionComboBox, QTabBar, QWidget
 
 from conftest import destroy_now
-from relviz.gui.lesson_panel import ElidedComboBox, breakable, shipped_lesson
+from relviz.gui.i18n import install_translators
+from relviz.gui.lesson_panel import ElidedComboBox, breakable, shipped_lesson, translated_lesson
 from relviz.lessons import lesson_names
 
 SIZES = ((1024, 768), (1280, 800), (1920, 1080))
+LANGUAGES = ("en", "fr")
 
 
-def all_steps():
-    return [(name, index, step) for name in lesson_names() for index, step in enumerate(shipped_lesson(name).steps)]
+def lesson_in(name: str, language: str):
+    """A shipped lesson as the panel shows it in ``language`` (English where it has no translation)."""
+    return shipped_lesson(name) if language == "en" else translated_lesson(name, language)
 
 
-def longest_narration() -> tuple[str, int]:
-    name, index, _step = max(all_steps(), key=lambda item: len(item[2].text))
+def all_steps(language: str = "en"):
+    return [(name, index, step) for name in lesson_names()
+            for index, step in enumerate(lesson_in(name, language).steps)]
+
+
+def longest_narration(language: str = "en") -> tuple[str, int]:
+    name, index, _step = max(all_steps(language), key=lambda item: len(item[2].text))
     return name, index
+
+
+@pytest.fixture
+def speaking(qapp):
+    """speaking(language): install the window's language for the windows built next; English again
+    at the end (the other tests read English)."""
+    def install(language: str) -> None:
+        assert install_translators(qapp, language) == ""
+
+    yield install
+    install_translators(qapp, "en")
+
+
+@pytest.fixture(params=LANGUAGES)
+def language(request, speaking):
+    """Each language in turn, installed before the test's windows are built."""
+    speaking(request.param)
+    return request.param
 
 
 def clipped(widget: QWidget) -> bool:
@@ -148,9 +176,11 @@ def walk_panels(window) -> list[str]:
 
 
 @pytest.mark.parametrize("size", SIZES, ids=lambda size: f"{size[0]}x{size[1]}")
-def test_no_text_is_cut_at_projector_sizes(sized_window, size):
+def test_no_text_is_cut_at_projector_sizes(language, sized_window, size):
     window = sized_window(*size)
-    cases = [longest_narration(), ("01_special_relativity", 4), ("10_maximal_extension", 3)]
+    window.lesson_panel.set_language(language)
+    cases = [longest_narration(language), ("01_special_relativity", 4), ("02_light_bending", 1),
+             ("10_maximal_extension", 3)]
     for name, index in cases:
         window.lesson_panel.show_lesson(name, index)
         QApplication.processEvents()
@@ -159,17 +189,18 @@ def test_no_text_is_cut_at_projector_sizes(sized_window, size):
 
 
 @pytest.mark.parametrize("size", SIZES[:2], ids=lambda size: f"{size[0]}x{size[1]}")
-def test_every_steps_narration_shows_whole_without_scrolling(sized_window, size):
+def test_every_steps_narration_shows_whole_without_scrolling(language, sized_window, size):
     window = sized_window(*size)
-    next(dock for dock in window.findChildren(QDockWidget) if dock.windowTitle() == "Lesson").raise_()
+    window.docks["Lesson"].raise_()
     panel = window.lesson_panel
-    panel.show_lesson(*longest_narration())
+    panel.set_language(language)
+    panel.show_lesson(*longest_narration(language))
     QApplication.processEvents()
     area = panel.text.parentWidget()  # the scroll area's viewport
     too_long = []
-    for name, index, step in all_steps():
+    for name, index, step in all_steps(language):
         count = len(shipped_lesson(name).steps)
-        panel.step_title.setText(breakable(f"Step {index + 1} of {count}:  {step.title}"))
+        panel.step_title.setText(breakable(panel.step_heading(index, count, step.title)))
         panel.text.setText(breakable(step.text))
         QApplication.processEvents()
         for label, room in ((panel.step_title, panel.step_title.width()), (panel.text, area.width())):
@@ -209,7 +240,7 @@ def test_panels_fold_away_from_the_view_menu_and_the_view_grows(sized_window):
 
 
 @pytest.mark.parametrize("size", [(1024, 768), (1280, 800)], ids=lambda size: f"{size[0]}x{size[1]}")
-def test_the_spacetime_group_title_fits_in_the_effects_panel(sized_window, size):
+def test_the_spacetime_group_title_fits_in_the_effects_panel(language, sized_window, size):
     """The group's bold title, drawn past the group's left margin, ends inside the group and inside
     the part of the panel the dock shows; what the spacetime is goes on a wrapping line under it."""
     from PySide6.QtGui import QFontMetrics
@@ -225,4 +256,6 @@ def test_the_spacetime_group_title_fits_in_the_effects_panel(sized_window, size)
     shown = panel.parentWidget()  # the scroll area's viewport
     assert title_end <= min(group.mapTo(window, QPoint(group.width(), 0)).x(),
                             shown.mapTo(window, QPoint(shown.width(), 0)).x()), group.title()
-    assert panel.spacetime_kind.isVisible() and panel.spacetime_kind.text() == "Black hole from collapse"
+    assert panel.spacetime_kind.isVisible() and window.model.scene.spacetime.extension == "collapse"
+    assert panel.spacetime_kind.text() == {"en": "Black hole from collapse",
+                                           "fr": "Trou noir issu d'un effondrement"}[language]

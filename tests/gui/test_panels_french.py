@@ -19,7 +19,6 @@ from relviz.gui import i18n
 from relviz.gui.app import style_application
 from relviz.gui.controls import FieldControl, FieldGroup
 from relviz.gui.effects_panel import EFFECT_NAMES
-from relviz.gui.i18n import install_translators
 from relviz.gui.lesson_panel import TRANSLATED_VERDICTS, QuestionBox, shipped_lesson, translated_lesson
 from relviz.gui.overlay import EFFECT_WORDS, SKY_NAMES, curve_text, effect_words, image_text, scale_text
 from relviz.gui.readout import observer_readouts, probe_pixel
@@ -28,7 +27,7 @@ from relviz.questions import NO_BREAK, VERDICT_WORDS
 from relviz.render.panel import EFFECT_LABELS
 from relviz.gui.window import MainWindow
 
-from test_layout import sized_window  # noqa: F401 (a fixture)
+from test_layout import sized_window, speaking  # noqa: F401 (fixtures)
 
 
 def ts_messages(path=None) -> list[tuple[str, str | None]]:
@@ -136,17 +135,6 @@ def view_texts(window) -> list[tuple[str, str]]:
     found += [(f"observer {name}", text) for name, text in observer_readouts(window.model.view).items()]
     found += [("look action", action.text()) for action in view.look_actions]
     return found + [("view name", view.accessibleName()), ("view description", view.accessibleDescription())]
-
-
-@pytest.fixture
-def speaking(qapp):
-    """speaking(language): install the window's language for the windows built next; English again
-    at the end (the other tests read English)."""
-    def install(language: str) -> None:
-        assert install_translators(qapp, language) == ""
-
-    yield install
-    install_translators(qapp, "en")
 
 
 def walked(qtbot, speaking, light_scene, language: str) -> list[tuple[str, str]]:
@@ -277,3 +265,45 @@ def test_the_translation_tables_hold_every_word_of_the_headless_names():
     assert set(SKY_NAMES) == {name for name, _ in SKY_PLACES} | set(CURVES)
     assert EFFECT_WORDS == EFFECT_LABELS
     assert EFFECT_NAMES == {name: label[:1].upper() + label[1:] for name, label in EFFECT_LABELS.items()}
+
+
+def test_an_effect_switch_that_is_on_shows_a_check_mark_not_only_a_colour(window, as_array):
+    """The box of a switch that is on holds white (the check mark over the blue fill); off, none."""
+    from PySide6.QtWidgets import QStyle, QStyleOptionButton
+
+    box = window.effects_panel.switches["aberration"].check_box
+    option = QStyleOptionButton()
+    option.initFrom(box)
+    indicator = box.style().subElementRect(QStyle.SubElement.SE_CheckBoxIndicator, option, box)
+
+    def white_in_box(checked: bool) -> int:
+        box.setChecked(checked)
+        image = as_array(box.grab().toImage())
+        ratio = image.shape[1] / box.width()
+        part = image[int(indicator.top() * ratio):int(indicator.bottom() * ratio),
+                     int(indicator.left() * ratio):int(indicator.right() * ratio)]
+        return int((part.min(axis=2) > 220).sum())
+
+    assert white_in_box(True) > 10 and white_in_box(False) == 0
+
+
+def test_a_badge_that_is_off_is_struck_through(qapp):
+    """An effect strip's badge that is off carries a line across its words (not told by colour alone)."""
+    import numpy as np
+    from PySide6.QtGui import QImage, QPainter
+
+    from conftest import image_array
+    from relviz.gui.overlay import STRIP_HEIGHT, paint_strip
+
+    def longest_lit_run(on: bool) -> int:
+        image = QImage(400, STRIP_HEIGHT, QImage.Format.Format_RGB32)
+        image.fill(0)
+        painter = QPainter(image)
+        paint_strip(painter, [("1 Aberration", on, True)], 400.0, 0.0)
+        painter.end()
+        text = image_array(image)[8:STRIP_HEIGHT - 8, 20:380].min(axis=2) > 110  # the words, not the badge
+        runs = [max((len(run) for run in "".join("x" if lit else " " for lit in row).split()), default=0)
+                for row in text]
+        return int(np.max(runs))
+
+    assert longest_lit_run(False) > 3 * longest_lit_run(True)

@@ -147,7 +147,7 @@
     <message>
         <location filename="../effects_panel.py" line="169"/>
         <source>Next: {effect}</source>
-        <translation>Suivant : {effect}</translation>
+        <translation>Puis : {effect}</translation>
     </message>
 </context>
 <context>
