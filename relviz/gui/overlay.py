@@ -173,13 +173,28 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
 
 def paint_halves(painter: QPainter, halves: list[tuple[str, str]], width: float, height: float,
                  top: float) -> None:
-    """The divider down the middle and each half's title and detail at its top."""
+    """The divider down the middle and each half's title and detail at its top (the detail in as
+    many lines as the half's width needs)."""
     painter.setPen(QPen(QColor("#ffffff"), 2))
     painter.drawLine(QPointF(width / 2, 0), QPointF(width / 2, height))
+    small = _font(10)
     for index, (title, detail) in enumerate(halves):
         x = index * width / 2 + STRIP_MARGIN
         box = _boxed_text(painter, x, top, title, _font(15, bold=True), "#ffffff")
-        _boxed_text(painter, x, box.bottom() + 2, detail, _font(10), "#c8ccd6")
+        for line in wrapped(detail, small, width / 2 - 2 * STRIP_MARGIN - 8):
+            box = _boxed_text(painter, x, box.bottom() + 2, line, small, "#c8ccd6")
+
+
+def wrapped(text: str, font: QFont, width: float) -> list[str]:
+    """The text in lines no wider than ``width`` (broken between words; a word wider stays whole)."""
+    metrics = QFontMetricsF(font)
+    lines: list[str] = []
+    for word in text.split(" "):
+        if lines and metrics.horizontalAdvance(f"{lines[-1]} {word}") <= width:
+            lines[-1] = f"{lines[-1]} {word}"
+        else:
+            lines.append(word)
+    return lines
 
 
 def strip_font(texts, width: float, struck: bool = False) -> QFont:

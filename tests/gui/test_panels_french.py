@@ -307,3 +307,18 @@ def test_a_badge_that_is_off_is_struck_through(qapp):
         return int(np.max(runs))
 
     assert longest_lit_run(False) > 3 * longest_lit_run(True)
+
+
+def test_a_halfs_long_detail_is_wrapped_to_the_halfs_width(qapp, speaking):
+    """With five other effects on, the French detail of a 1024 px view's half takes two lines, each within it."""
+    from PySide6.QtGui import QFontMetricsF
+
+    from relviz.gui.overlay import _font, half_titles, wrapped
+    from relviz.scene import Scene
+
+    speaking("fr")
+    scene = Scene.from_dict({"observer": {"motion": "static", "r": 10.0}})  # every effect on
+    detail = half_titles(scene, "amplification")[0][1]
+    lines = wrapped(detail, _font(10), 1024 / 2 - 24)  # a half of a 1024 px view, less its margins
+    assert " ".join(lines) == detail and len(lines) == 2
+    assert all(QFontMetricsF(_font(10)).horizontalAdvance(line) <= 1024 / 2 - 24 for line in lines)

@@ -4,64 +4,64 @@
 <context>
     <name>Effect</name>
     <message>
-        <location filename="../effects_panel.py" line="23"/>
+        <location filename="../effects_panel.py" line="26"/>
         <source>Aberration</source>
         <translation>Aberration</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="24"/>
+        <location filename="../effects_panel.py" line="27"/>
         <source>Doppler shift</source>
         <translation>Décalage Doppler</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="25"/>
+        <location filename="../effects_panel.py" line="28"/>
         <source>Intensity</source>
         <translation>Intensité</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="26"/>
+        <location filename="../effects_panel.py" line="29"/>
         <source>Light bending</source>
         <translation>Déviation de la lumière</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="27"/>
+        <location filename="../effects_panel.py" line="30"/>
         <source>Gravitational shift</source>
         <translation>Décalage gravitationnel</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="28"/>
+        <location filename="../effects_panel.py" line="31"/>
         <source>Amplification</source>
         <translation>Amplification</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="31"/>
+        <location filename="../effects_panel.py" line="34"/>
         <source>Your motion crowds the sky toward where you are going.</source>
         <translation>Votre mouvement resserre le ciel vers là où vous allez.</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="32"/>
+        <location filename="../effects_panel.py" line="35"/>
         <source>Light ahead of you turns bluer, light behind you redder.</source>
         <translation>La lumière devant vous bleuit, celle de derrière rougit.</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="33"/>
-        <source>Beaming: brightness follows the shift as (1 + z)⁻⁴; off, only colours change.</source>
-        <translation>Effet de phare : l'éclat suit le décalage comme (1 + z)⁻⁴ ; désactivé, seules les couleurs changent.</translation>
-    </message>
-    <message>
-        <location filename="../effects_panel.py" line="35"/>
-        <source>Light rays bend: the black silhouette, the Einstein ring, ghost images.</source>
-        <translation>Les rayons lumineux se courbent : silhouette noire, anneau d'Einstein, images fantômes.</translation>
-    </message>
-    <message>
         <location filename="../effects_panel.py" line="36"/>
-        <source>Light falling toward the hole gains energy and turns bluer.</source>
-        <translation>La lumière qui tombe vers le trou gagne de l'énergie et bleuit.</translation>
+        <source>Beaming: brightness follows the shift as (1 + z)⁻⁴; off, only colours change.</source>
+        <translation>Effet de phare&#xa0;: l&apos;éclat suit le décalage comme (1 + z)⁻⁴&#xa0;; désactivé, seules les couleurs changent.</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="37"/>
+        <location filename="../effects_panel.py" line="38"/>
+        <source>Light rays bend: the black silhouette, the Einstein ring, ghost images.</source>
+        <translation>Les rayons lumineux se courbent&#xa0;: silhouette noire, anneau d&apos;Einstein, images fantômes.</translation>
+    </message>
+    <message>
+        <location filename="../effects_panel.py" line="39"/>
+        <source>Light falling toward the hole gains energy and turns bluer.</source>
+        <translation>La lumière qui tombe vers le trou gagne de l&apos;énergie et bleuit.</translation>
+    </message>
+    <message>
+        <location filename="../effects_panel.py" line="40"/>
         <source>Lensing focuses starlight: each star image is brightened by f.</source>
-        <translation>La lentille concentre la lumière des étoiles : chaque image d'étoile est amplifiée d'un facteur f.</translation>
+        <translation>La lentille concentre la lumière des étoiles&#xa0;: chaque image d&apos;étoile est amplifiée d&apos;un facteur f.</translation>
     </message>
 </context>
 <context>
@@ -100,54 +100,54 @@
 <context>
     <name>EffectsPanel</name>
     <message>
-        <location filename="../effects_panel.py" line="68"/>
+        <location filename="../effects_panel.py" line="72"/>
         <source>Flat, no black hole</source>
         <translation>Plat, sans trou noir</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="70"/>
+        <location filename="../effects_panel.py" line="74"/>
         <source>Eternal black hole</source>
         <translation>Trou noir éternel</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="71"/>
+        <location filename="../effects_panel.py" line="75"/>
         <source>Black hole from collapse</source>
-        <translation>Trou noir issu d'un effondrement</translation>
+        <translation>Trou noir issu d&apos;un effondrement</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="97"/>
+        <location filename="../effects_panel.py" line="100"/>
         <source>All off</source>
         <translation>Tout éteindre</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="117"/>
+        <location filename="../effects_panel.py" line="122"/>
         <source>Spacetime</source>
         <translation>Espace-temps</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="122"/>
+        <location filename="../effects_panel.py" line="127"/>
         <source>Sky</source>
         <translation>Ciel</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="123"/>
+        <location filename="../effects_panel.py" line="128"/>
         <source>Display</source>
         <translation>Affichage</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="162"/>
+        <location filename="../effects_panel.py" line="167"/>
         <source>No black hole in flat spacetime: nothing for this effect to act on</source>
-        <translation>Pas de trou noir en espace-temps plat : cet effet n'a rien sur quoi agir</translation>
+        <translation>Pas de trou noir en espace-temps plat&#xa0;: cet effet n&apos;a rien sur quoi agir</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="166"/>
+        <location filename="../effects_panel.py" line="171"/>
         <source>Start again: all off</source>
-        <translation>Recommencer : tout éteindre</translation>
+        <translation>Recommencer&#xa0;: tout éteindre</translation>
     </message>
     <message>
-        <location filename="../effects_panel.py" line="169"/>
+        <location filename="../effects_panel.py" line="174"/>
         <source>Next: {effect}</source>
-        <translation>Puis : {effect}</translation>
+        <translation>Puis&#xa0;: {effect}</translation>
     </message>
 </context>
 <context>
@@ -160,7 +160,7 @@
     <message>
         <location filename="../lesson_panel.py" line="264"/>
         <source>Choose a lesson; it opens where you left it</source>
-        <translation>Choisissez une leçon ; elle s'ouvre là où vous l'avez laissée</translation>
+        <translation>Choisissez une leçon&#xa0;; elle s&apos;ouvre là où vous l&apos;avez laissée</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="268"/>
@@ -170,7 +170,7 @@
     <message>
         <location filename="../lesson_panel.py" line="277"/>
         <source>Step text</source>
-        <translation>Texte de l'étape</translation>
+        <translation>Texte de l&apos;étape</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="280"/>
@@ -180,7 +180,7 @@
     <message>
         <location filename="../lesson_panel.py" line="283"/>
         <source>Teacher note</source>
-        <translation>Note pour l'enseignant</translation>
+        <translation>Note pour l&apos;enseignant</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="285"/>
@@ -205,7 +205,7 @@
     <message>
         <location filename="../lesson_panel.py" line="298"/>
         <source>Step text, questions and teacher notes</source>
-        <translation>Texte de l'étape, questions et notes pour l'enseignant</translation>
+        <translation>Texte de l&apos;étape, questions et notes pour l&apos;enseignant</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="299"/>
@@ -230,7 +230,7 @@
     <message>
         <location filename="../lesson_panel.py" line="304"/>
         <source>Play the step&apos;s animation</source>
-        <translation>Lancer l'animation de l'étape</translation>
+        <translation>Lancer l&apos;animation de l&apos;étape</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="308"/>
@@ -240,12 +240,12 @@
     <message>
         <location filename="../lesson_panel.py" line="309"/>
         <source>Restart step</source>
-        <translation>Reprendre l'étape</translation>
+        <translation>Reprendre l&apos;étape</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="312"/>
         <source>Teacher notes</source>
-        <translation>Notes pour l'enseignant</translation>
+        <translation>Notes pour l&apos;enseignant</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="315"/>
@@ -255,17 +255,17 @@
     <message>
         <location filename="../lesson_panel.py" line="319"/>
         <source>More: teacher notes, reset progress</source>
-        <translation>Plus : notes pour l'enseignant, remise à zéro de la progression</translation>
+        <translation>Plus&#xa0;: notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="320"/>
         <source>Teacher notes, reset progress</source>
-        <translation>Notes pour l'enseignant, remise à zéro de la progression</translation>
+        <translation>Notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="347"/>
         <source>Step {number} of {count}:  {title}</source>
-        <translation>Étape {number} sur {count} :  {title}</translation>
+        <translation>Étape {number} sur {count}&#xa0;:  {title}</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="354"/>
@@ -285,37 +285,37 @@
     <message>
         <location filename="../lesson_panel.py" line="434"/>
         <source>{lesson}, step {number} of {count}: {title}.</source>
-        <translation>{lesson}, étape {number} sur {count} : {title}.</translation>
+        <translation>{lesson}, étape {number} sur {count}&#xa0;: {title}.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="440"/>
         <source>Predict first: answer the question below. The step&apos;s view and its text follow your answer.</source>
-        <translation>Prédisez d'abord : répondez à la question ci-dessous. La vue de l'étape et son texte suivront votre réponse.</translation>
+        <translation>Prédisez d&apos;abord&#xa0;: répondez à la question ci-dessous. La vue de l&apos;étape et son texte suivront votre réponse.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="446"/>
         <source>No teacher note for this step.</source>
-        <translation>Pas de note pour l'enseignant à cette étape.</translation>
+        <translation>Pas de note pour l&apos;enseignant à cette étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="521"/>
+        <location filename="../lesson_panel.py" line="522"/>
         <source>Questions ({count})</source>
         <translation>Questions ({count})</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="544"/>
+        <location filename="../lesson_panel.py" line="545"/>
         <source>Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} questions, {found} of {tasks} tasks.</source>
-        <translation>Fait dans cette leçon : étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
+        <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="566"/>
+        <location filename="../lesson_panel.py" line="567"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="567"/>
+        <location filename="../lesson_panel.py" line="568"/>
         <source>Play ({seconds} s)</source>
-        <translation>Lancer ({seconds} s)</translation>
+        <translation>Lancer ({seconds}&#xa0;s)</translation>
     </message>
 </context>
 <context>
@@ -328,22 +328,22 @@
     <message>
         <location filename="../readout.py" line="103"/>
         <source>{speed} c relative to the free-falling observer</source>
-        <translation>{speed} c par rapport à l'observateur en chute libre</translation>
+        <translation>{speed} c par rapport à l&apos;observateur en chute libre</translation>
     </message>
     <message>
         <location filename="../readout.py" line="104"/>
         <source>{speed} c relative to the static observer</source>
-        <translation>{speed} c par rapport à l'observateur statique</translation>
+        <translation>{speed} c par rapport à l&apos;observateur statique</translation>
     </message>
     <message>
         <location filename="../readout.py" line="106"/>
         <source>{region} (inside the horizon)</source>
-        <translation>{region} (à l'intérieur de l'horizon)</translation>
+        <translation>{region} (à l&apos;intérieur de l&apos;horizon)</translation>
     </message>
     <message>
         <location filename="../readout.py" line="107"/>
         <source>{region} (outside the horizon)</source>
-        <translation>{region} (à l'extérieur de l'horizon)</translation>
+        <translation>{region} (à l&apos;extérieur de l&apos;horizon)</translation>
     </message>
 </context>
 <context>
@@ -356,7 +356,7 @@
     <message>
         <location filename="../overlay.py" line="79"/>
         <source>also on: {effects}</source>
-        <translation>activés aussi : {effects}</translation>
+        <translation>activés aussi&#xa0;: {effects}</translation>
     </message>
     <message>
         <location filename="../overlay.py" line="80"/>
@@ -399,7 +399,7 @@
     <message>
         <location filename="../lesson_panel.py" line="191"/>
         <source>Question {number}, answer {letter}: {choice}</source>
-        <translation>Question {number}, réponse {letter} : {choice}</translation>
+        <translation>Question {number}, réponse {letter}&#xa0;: {choice}</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="198"/>
@@ -419,7 +419,7 @@
     <message>
         <location filename="../lesson_panel.py" line="209"/>
         <source>Answered before: {answer}.</source>
-        <translation>Déjà répondu : {answer}.</translation>
+        <translation>Déjà répondu&#xa0;: {answer}.</translation>
     </message>
 </context>
 <context>
@@ -432,7 +432,7 @@
     <message>
         <location filename="../readout.py" line="26"/>
         <source>from the other universe (region III)</source>
-        <translation>de l'autre univers (région III)</translation>
+        <translation>de l&apos;autre univers (région III)</translation>
     </message>
     <message>
         <location filename="../readout.py" line="27"/>
@@ -442,7 +442,7 @@
     <message>
         <location filename="../readout.py" line="28"/>
         <source>from the horizon (the star that collapsed)</source>
-        <translation>de l'horizon (l'étoile effondrée)</translation>
+        <translation>de l&apos;horizon (l&apos;étoile effondrée)</translation>
     </message>
     <message>
         <location filename="../readout.py" line="55"/>
@@ -457,7 +457,7 @@
     <message>
         <location filename="../readout.py" line="66"/>
         <source>from the sky (flat spacetime: straight rays)</source>
-        <translation>du ciel (espace-temps plat : rayons droits)</translation>
+        <translation>du ciel (espace-temps plat&#xa0;: rayons droits)</translation>
     </message>
     <message>
         <location filename="../readout.py" line="67"/>
@@ -472,7 +472,7 @@
     <message>
         <location filename="../readout.py" line="72"/>
         <source>ghost image of order {order}</source>
-        <translation>image fantôme d'ordre {order}</translation>
+        <translation>image fantôme d&apos;ordre {order}</translation>
     </message>
     <message>
         <location filename="../readout.py" line="74"/>
@@ -482,7 +482,7 @@
     <message>
         <location filename="../readout.py" line="79"/>
         <source>no light arrives</source>
-        <translation>aucune lumière n'arrive</translation>
+        <translation>aucune lumière n&apos;arrive</translation>
     </message>
     <message>
         <location filename="../readout.py" line="81"/>
@@ -525,7 +525,7 @@
     <message>
         <location filename="../overlay.py" line="35"/>
         <source>Einstein ring</source>
-        <translation>anneau d'Einstein</translation>
+        <translation>anneau d&apos;Einstein</translation>
     </message>
 </context>
 <context>
@@ -551,7 +551,7 @@
     <message>
         <location filename="../lesson_panel.py" line="121"/>
         <source>Choose one of the answers.</source>
-        <translation>Choisissez l'une des réponses.</translation>
+        <translation>Choisissez l&apos;une des réponses.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="121"/>
@@ -576,22 +576,22 @@
     <message>
         <location filename="../lesson_panel.py" line="123"/>
         <source>Right: {answer}.</source>
-        <translation>Juste : {answer}.</translation>
+        <translation>Juste&#xa0;: {answer}.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="124"/>
         <source>Not quite: {value} is too high. Try again.</source>
-        <translation>Pas tout à fait : {value}, c'est trop. Essayez encore.</translation>
+        <translation>Pas tout à fait&#xa0;: {value}, c&apos;est trop. Essayez encore.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="125"/>
         <source>Not quite: {value} is too low. Try again.</source>
-        <translation>Pas tout à fait : {value}, c'est trop peu. Essayez encore.</translation>
+        <translation>Pas tout à fait&#xa0;: {value}, c&apos;est trop peu. Essayez encore.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="126"/>
         <source>It is not in the view just now: restart the step.</source>
-        <translation>Ce n'est pas dans la vue en ce moment : reprenez l'étape.</translation>
+        <translation>Ce n&apos;est pas dans la vue en ce moment&#xa0;: reprenez l&apos;étape.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="127"/>
@@ -614,17 +614,17 @@
     <message>
         <location filename="../viewport.py" line="53"/>
         <source>Look forward</source>
-        <translation>Regarder vers l'avant</translation>
+        <translation>Regarder vers l&apos;avant</translation>
     </message>
     <message>
         <location filename="../viewport.py" line="54"/>
         <source>Look backward</source>
-        <translation>Regarder vers l'arrière</translation>
+        <translation>Regarder vers l&apos;arrière</translation>
     </message>
     <message>
         <location filename="../viewport.py" line="55"/>
         <source>Look away from the hole</source>
-        <translation>Regarder à l'opposé du trou</translation>
+        <translation>Regarder à l&apos;opposé du trou</translation>
     </message>
     <message>
         <location filename="../viewport.py" line="74"/>
@@ -639,7 +639,7 @@
     <message>
         <location filename="../viewport.py" line="77"/>
         <source>Effects on: {on}; off: {off}.</source>
-        <translation>Effets activés : {on} ; désactivés : {off}.</translation>
+        <translation>Effets activés&#xa0;: {on}&#xa0;; désactivés&#xa0;: {off}.</translation>
     </message>
     <message>
         <location filename="../viewport.py" line="229"/>
@@ -649,7 +649,7 @@
     <message>
         <location filename="../viewport.py" line="255"/>
         <source>Look sideways (again: the other side)</source>
-        <translation>Regarder de côté (encore : l'autre côté)</translation>
+        <translation>Regarder de côté (encore&#xa0;: l&apos;autre côté)</translation>
     </message>
 </context>
 </TS>
