@@ -216,10 +216,10 @@ def test_a_numeric_answer_with_a_decimal_comma_is_read_and_answered_with_one(qap
     right = f"{question.answer:g}".replace(".", ",")  # as a French student types it: "28,9"
     box.number.setText(right)
     box.check_button.click()
-    assert box.outcome.text().replace(NO_BREAK, " ").startswith(f"✔  Juste : {right}")
+    assert box.outcome.text().replace(NO_BREAK, " ").startswith(f"✔  Exact : {right}")
     box.number.setText("100,5")
     box.check_button.click()
-    assert box.outcome.text().replace(NO_BREAK, " ") == "✘  Pas tout à fait : 100,5, c'est trop. Essayez encore."
+    assert box.outcome.text().replace(NO_BREAK, " ") == "✘  Pas tout à fait : 100,5 est trop grand. Réessayez."
     box.deleteLater()
 
 

@@ -117,7 +117,7 @@
     <message>
         <location filename="../effects_panel.py" line="100"/>
         <source>All off</source>
-        <translation>Tout éteindre</translation>
+        <translation>Tout désactiver</translation>
     </message>
     <message>
         <location filename="../effects_panel.py" line="122"/>
@@ -142,7 +142,7 @@
     <message>
         <location filename="../effects_panel.py" line="171"/>
         <source>Start again: all off</source>
-        <translation>Recommencer&#xa0;: tout éteindre</translation>
+        <translation>Recommencer&#xa0;: tout désactiver</translation>
     </message>
     <message>
         <location filename="../effects_panel.py" line="174"/>
@@ -315,7 +315,7 @@
     <message>
         <location filename="../lesson_panel.py" line="568"/>
         <source>Play ({seconds} s)</source>
-        <translation>Lancer ({seconds}&#xa0;s)</translation>
+        <translation>Lecture ({seconds}&#xa0;s)</translation>
     </message>
 </context>
 <context>
@@ -556,7 +556,7 @@
     <message>
         <location filename="../lesson_panel.py" line="121"/>
         <source>Right.</source>
-        <translation>Juste.</translation>
+        <translation>Exact.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="122"/>
@@ -576,17 +576,17 @@
     <message>
         <location filename="../lesson_panel.py" line="123"/>
         <source>Right: {answer}.</source>
-        <translation>Juste&#xa0;: {answer}.</translation>
+        <translation>Exact&#xa0;: {answer}.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="124"/>
         <source>Not quite: {value} is too high. Try again.</source>
-        <translation>Pas tout à fait&#xa0;: {value}, c&apos;est trop. Essayez encore.</translation>
+        <translation>Pas tout à fait&#xa0;: {value} est trop grand. Réessayez.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="125"/>
         <source>Not quite: {value} is too low. Try again.</source>
-        <translation>Pas tout à fait&#xa0;: {value}, c&apos;est trop peu. Essayez encore.</translation>
+        <translation>Pas tout à fait&#xa0;: {value} est trop petit. Réessayez.</translation>
     </message>
     <message>
         <location filename="../lesson_panel.py" line="126"/>
