@@ -19,9 +19,11 @@ from relviz.gui.i18n import lrelease_program
 
 ROOT = Path(SPECPATH).parent  # noqa: F821 (SPECPATH: set by PyInstaller)
 setuptools_config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]
+folders = {package: setuptools_config["package-dir"].get(package, package.replace(".", "/"))
+           for package in setuptools_config["package-data"]}
 resources = [  # file by file, each in its own sub-folder (lessons/fr/ must not overwrite lessons/)
     (str(path), str(Path(package.replace(".", "/")) / path.parent.relative_to(ROOT / folder)))
-    for package, folder in setuptools_config["package-dir"].items()
+    for package, folder in folders.items()
     for pattern in setuptools_config["package-data"][package]
     for path in sorted((ROOT / folder).glob(pattern))
 ]
@@ -31,7 +33,7 @@ compiled.mkdir(parents=True, exist_ok=True)
 for ts in sorted((ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts")):
     qm = compiled / ts.with_suffix(".qm").name
     subprocess.run([lrelease_program(), "-silent", str(ts), "-qm", str(qm)], check=True)
-    resources += [(str(ts), "relviz/gui/translations"), (str(qm), "relviz/gui/translations")]
+    resources.append((str(qm), "relviz/gui/translations"))  # the .ts came with relviz.gui's package data
 
 analysis = Analysis(  # noqa: F821 (the spec's globals)
     [str(ROOT / "packaging" / "launch.py")],

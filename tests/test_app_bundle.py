@@ -67,8 +67,11 @@ def test_the_app_holds_relviz_resources_its_ffmpeg_and_the_licence(app):
     (ffmpeg,) = (internal / "imageio_ffmpeg" / "binaries").glob("ffmpeg*")
     assert os.access(ffmpeg, os.X_OK)
     assert (internal / "LICENSE").read_bytes() == (ROOT / "LICENSE").read_bytes()
-    for ts in (ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts"):  # the app has no lrelease
-        assert (internal / "relviz" / "gui" / "translations" / ts.with_suffix(".qm").name).stat().st_size > 0, ts.name
+    gui = ROOT / "relviz" / "gui"
+    for shipped in [*gui.glob("icons/*.svg"), *gui.glob("translations/*.ts")]:
+        assert (internal / shipped.relative_to(ROOT)).read_bytes() == shipped.read_bytes(), shipped.name
+    for ts in gui.glob("translations/relviz_*.ts"):  # the app has no lrelease: its .qm is built with it
+        assert (internal / ts.relative_to(ROOT).with_suffix(".qm")).stat().st_size > 0, ts.name
 
 
 def test_the_moved_app_renders_the_opening_scene(app, tmp_path):
