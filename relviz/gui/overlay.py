@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QPoint, QPointF, QRectF, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QPoint, QPointF, QRectF, QSizeF, Qt
 from PySide6.QtGui import QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen
 
 from relviz.gui.i18n import number, translate
@@ -20,6 +20,7 @@ from relviz.labels import Curve, ImageLabel, ViewLabels
 from relviz.named_sky import RING, SILHOUETTE
 from relviz.render.panel import effects_on
 
+CURVE_NAME_POINTS = 9  # the curves' and the angle scale's names
 STRIP_HEIGHT = 34  # logical px of the effect strip, margins included
 STRIP_MARGIN = 8
 STRIP_POINTS = 12
@@ -130,11 +131,42 @@ def _path(points: np.ndarray, ratio: float, dx: float) -> QPainterPath:
     return path
 
 
-def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float, width: float) -> None:
+def covered(overlay: Overlay, width: float, height: float) -> list[QRectF]:
+    """Where the presentation's strip and caption will cover the view (logical px): no curve's name
+    goes there."""
+    rects = []
+    if overlay.strip:
+        rects.append(QRectF(0, height - STRIP_HEIGHT if overlay.caption_at_top else 0.0, width, STRIP_HEIGHT))
+    if overlay.caption is not None:
+        place, image = overlay.caption
+        rects.append(QRectF(QPointF(place), image.deviceIndependentSize()))
+    return rects
+
+
+def curve_name_box(curve: Curve, ratio: float, dx: float, width: float,
+                   avoid: list[QRectF] = ()) -> QRectF | None:
+    """Where a curve's name goes (logical px; None if the curve is off the view): beside its point
+    nearest the upper right (the silhouette) or the lower right (the ring), so the two stay apart,
+    or beside the nearest point to that corner whose name none of ``avoid`` covers."""
+    where = curve.points[np.isfinite(curve.points).all(axis=1)]
+    if not len(where):
+        return None
+    metrics = QFontMetricsF(_font(CURVE_NAME_POINTS))
+    size = QSizeF(metrics.horizontalAdvance(curve_text(curve)) + 8, metrics.height() + 4)  # as _boxed_text
+    preference = where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1]
+    boxes = (QRectF(QPointF(min(x / ratio + dx + 4, dx + width / ratio - size.width()), y / ratio + 4), size)
+             for x, y in where[np.argsort(-preference, kind="stable")])
+    first = next(boxes)
+    return next((box for box in (first, *boxes) if not any(box.intersects(rect) for rect in avoid)), first)
+
+
+def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float, width: float,
+                 avoid: list[QRectF] = ()) -> None:
     """The angle scale (dotted rings, their angles at the top), the curves and the images' names, on
-    a view ``width`` device px wide whose left edge is at ``dx`` (logical px)."""
+    a view ``width`` device px wide whose left edge is at ``dx`` (logical px); a curve's name goes
+    where none of ``avoid`` covers it (the strip, the caption) when the curve has such a place."""
     painter.setBrush(Qt.BrushStyle.NoBrush)
-    small = _font(9)
+    small = _font(CURVE_NAME_POINTS)
     for ring in labels.scale:
         painter.setPen(QPen(QColor(SCALE_COLOUR), 1, Qt.PenStyle.DotLine))
         painter.drawPath(_path(ring.points, ratio, dx))
@@ -148,14 +180,9 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         painter.setBrush(Qt.BrushStyle.NoBrush)
         path = _path(curve.points, ratio, dx)
         painter.drawPath(path)
-        where = curve.points[np.isfinite(curve.points).all(axis=1)]
-        if len(where):  # the silhouette's name at its upper right, the ring's at its lower right: clear of
-            # each other, of the strip (top) and of the caption (bottom)
-            corner = where[np.argmax(where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1])]
-            text = curve_text(curve)
-            text_width = QFontMetricsF(small).horizontalAdvance(text) + 8
-            x = min(corner[0] / ratio + dx + 4, dx + width / ratio - text_width)
-            _boxed_text(painter, x, corner[1] / ratio + 4, text, small, colour)
+        box = curve_name_box(curve, ratio, dx, width, avoid)
+        if box is not None:
+            _boxed_text(painter, box.x(), box.y(), curve_text(curve), small, colour)
     name_font = _font(10, bold=True)
     metrics = QFontMetricsF(name_font)
     taken: list[QRectF] = []

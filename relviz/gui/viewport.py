@@ -32,7 +32,7 @@ from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from relviz.gui.i18n import translate
 from relviz.gui.model import SceneModel, one_line
-from relviz.gui.overlay import Overlay, effect_words, half_titles, paint_labels, paint_overlay
+from relviz.gui.overlay import Overlay, covered, effect_words, half_titles, paint_labels, paint_overlay
 from relviz.gui.readout import RayReadout, probe_pixel
 from relviz.labels import ViewLabels, view_labels
 from relviz.physics.camera import MAX_FOV
@@ -422,8 +422,10 @@ class Viewport(QWidget):
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         try:
             if self.labels_on:
+                avoid = covered(overlay, self.width(), self.height())
                 for view, left, part_width in drawn:
-                    paint_labels(painter, self.view_labels(view, part_width, height), ratio, left / ratio, part_width)
+                    paint_labels(painter, self.view_labels(view, part_width, height), ratio, left / ratio, part_width,
+                                 avoid)
             paint_overlay(painter, overlay, self.width(), self.height())
         finally:
             painter.end()

@@ -14,9 +14,9 @@ from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QApplication
 
 from relviz.gui.viewport import REFINE_DELAY_MS
-from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, strip_badges
+from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, covered, curve_name_box, strip_badges
 from relviz.labels import view_labels
-from relviz.named_sky import CURVES, SILHOUETTE
+from relviz.named_sky import CURVES, RING, SILHOUETTE
 from relviz.lessons import lesson_names, load_lesson
 from relviz.render.panel import divided_labels, divided_scenes, effects_on
 from relviz.scene import EFFECT_ORDER
@@ -229,10 +229,33 @@ def test_the_caption_covers_at_most_a_quarter_of_the_view_on_every_step(qtbot, p
             images = view_labels(window.model.view, *size, step.labels).images if step.labels else []
             assert images or not step.labels or any(n in CURVES for n in step.labels), (name, index + 1)
             assert not any(box.contains(round(i.x / ratio), round(i.y / ratio)) for i in images), (name, index + 1)
+            avoid = covered(view.overlay, view.width(), view.height())  # the curves' names: clear of it too
+            curves = view_labels(window.model.view, *size, step.labels).curves if step.labels else []
+            names = [curve_name_box(curve, ratio, 0.0, size[0], avoid) for curve in curves]
+            assert not any(b.intersects(rect) for b in names if b is not None for rect in avoid), (name, index + 1)
     image = grab(view).astype(int)  # the last step's caption is drawn where it was placed
     box = window.view_area.caption.geometry().translated(-view.geometry().topLeft())
     inside = image[box.top(): box.bottom(), box.left(): box.right()]
     assert (inside.min(axis=2) > 200).mean() > 0.005
+
+
+def test_the_einstein_rings_name_is_drawn_above_the_caption_not_under_it(qtbot, presenting, grab):
+    """Lesson 00 step 2 (the Einstein ring): the ring's lower right, where its name goes, is under the
+    caption at 1024×768; the name moves along the ring to where the frame shows it."""
+    window = presenting("00_welcome", 2)
+    view = window.viewport
+    window.show_labels(True)  # the step turns them on (its labels key); this keeps them on whatever it says
+    size, ratio = view.device_size(), view.devicePixelRatioF()
+    (ring,) = [curve for curve in view_labels(window.model.view, *size, [RING]).curves]
+    avoid = covered(view.overlay, view.width(), view.height())
+    caption = avoid[-1]
+    assert curve_name_box(ring, ratio, 0.0, size[0]).intersects(caption)  # where it went before
+    box = curve_name_box(ring, ratio, 0.0, size[0], avoid)
+    assert not box.intersects(caption)
+    image = settled(qtbot, view, grab).astype(int)
+    inside = image[int(box.top() * ratio): int(box.bottom() * ratio), int(box.left() * ratio): int(box.right() * ratio)]
+    ring_colour = np.array(QColor(CURVE_COLOURS[RING]).getRgb()[:3])
+    assert (np.abs(inside - ring_colour).max(axis=2) < 60).sum() >= 20  # its letters, in the ring's colour
 
 
 def test_help_and_the_app_doc_list_every_key():
