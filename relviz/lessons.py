@@ -178,7 +178,8 @@ def load_lesson(name: str, language: str = "en") -> Lesson:
     return lesson if language == "en" else translated(lesson, language)
 
 
-TRANSLATED_KEYS = {"lesson": ("title", "summary", "step"), "step": ("title", "text", "teacher", "question", "task"),
+TRANSLATED_KEYS = {"lesson": ("title", "summary", "step"),
+                   "step": ("title", "caption", "text", "teacher", "question", "task"),
                    "question": ("prompt", "choices", "explain"), "task": ("prompt", "hint", "explain")}
 
 
@@ -189,7 +190,7 @@ def languages() -> list[str]:
 
 
 def translated(lesson: Lesson, language: str) -> Lesson:
-    """The lesson with its words (titles, summary, narration, teacher notes, questions' prompts,
+    """The lesson with its words (titles, summary, captions, narration, teacher notes, questions' prompts,
     choices and explanations, tasks' prompts, hints and explanations) from lessons/<language>/<name>.toml,
     matched by position; whatever that file leaves out stays in English, and without such a file the
     lesson is returned as it is. Scenes, answers and numbers' values are never translated."""
@@ -224,6 +225,8 @@ def _known_keys(reader: _LessonReader, table: Any, kind: str, number: int | None
 def _translated_step(reader: _LessonReader, step: Step, table: Any, number: int) -> Step:
     _known_keys(reader, table, "step", number)
     words = {key: reader._text(table, key, number) for key in ("title", "text") if key in table}
+    if "caption" in table:
+        words["caption"] = reader._caption(table, number)
     asking = step.asking
     if "teacher" in table:
         asking = dataclasses.replace(asking, teacher=reader._text(table, "teacher", number))
@@ -347,10 +350,7 @@ class _LessonReader:
     def _presenting(self, table: dict[str, Any], number: int) -> tuple[str, tuple[str, ...]]:
         """The step's presenting caption (at most CAPTION_MAX_CHARACTERS; "" if none) and the names it
         labels (each one of relviz.named_sky.known_names())."""
-        caption = self._text(table, "caption", number) if "caption" in table else ""
-        if len(caption) > CAPTION_MAX_CHARACTERS:
-            raise self.error(f"at most {CAPTION_MAX_CHARACTERS} characters (one or two lines), got {len(caption)}",
-                             number, "caption")
+        caption = self._caption(table, number) if "caption" in table else ""
         names = table.get("labels", [])
         if not isinstance(names, list) or not all(isinstance(name, str) for name in names):
             raise self.error(f"expected a list of names, got {describe(names)}", number, "labels")
@@ -361,6 +361,14 @@ class _LessonReader:
             if name not in known:
                 raise self.error(f"{name!r} is not a label; known: {', '.join(known)}", number, "labels")
         return caption, tuple(names)
+
+    def _caption(self, table: Mapping[str, Any], number: int) -> str:
+        """The step's presenting caption: a non-empty string of at most CAPTION_MAX_CHARACTERS."""
+        caption = self._text(table, "caption", number)
+        if len(caption) > CAPTION_MAX_CHARACTERS:
+            raise self.error(f"at most {CAPTION_MAX_CHARACTERS} characters (one or two lines), got {len(caption)}",
+                             number, "caption")
+        return caption
 
     def _asking(self, table: dict[str, Any], number: int, previous: Scene) -> Asking:
         """The step's teacher note, questions and tasks (relviz.questions reads and checks them)."""

@@ -10,11 +10,13 @@ import re
 import pytest
 
 from relviz.cli import main
-from relviz.lessons import LessonError, languages, lesson_names, load_lesson, translated, Lesson
+from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
 FRENCH = sorted(lesson_names())[:4]  # lessons 00–03
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}
 SAME_IN_BOTH = re.compile(r"^[rv] = [\d.,]+ [Mc]$")  # a step title that is a formula ("r = 4 M")
+ENGLISH = re.compile(r"\b(?:the|and|of|is|are|you|your|with|from|into|which|this|that|its|light|sky|hole|ring|"
+                     r"when|where|what|not|seen|star|stars|step|orbit|falling|behind)\b", re.IGNORECASE)
 
 
 def words(lesson):
@@ -23,6 +25,7 @@ def words(lesson):
     yield "summary", lesson.summary
     for number, step in enumerate(lesson.steps, start=1):
         yield f"step {number} title", step.title
+        yield f"step {number} caption", step.caption
         yield f"step {number} text", step.text
         if step.teacher:
             yield f"step {number} teacher", step.teacher
@@ -47,6 +50,8 @@ def test_lessons_00_to_03_are_french_throughout_with_the_same_numbers(name):
     assert len(pairs) == len(list(words(english))) == len(list(words(french)))
     untranslated = [where for (where, en), (_, fr) in pairs if en == fr and not SAME_IN_BOTH.match(en)]
     assert not untranslated, untranslated
+    english_words = [(where, ENGLISH.findall(fr)) for where, fr in words(french) if ENGLISH.search(fr)]
+    assert not english_words, english_words
     drifted = [(where, numbers(en, "en"), numbers(fr, "fr")) for (where, en), (_, fr) in pairs
                if numbers(en, "en") != numbers(fr, "fr")]
     assert not drifted, drifted
@@ -84,6 +89,20 @@ def test_a_bad_translation_names_its_field(tmp_path, monkeypatch, table, field):
     with pytest.raises(LessonError) as error:
         translated(Lesson.load(english), "fr")
     assert error.value.step == 1 and error.value.field == field, str(error.value)
+
+
+def test_a_translated_caption_is_shown_and_one_too_long_is_refused(tmp_path, monkeypatch):
+    english = tmp_path / "toy.toml"
+    english.write_text('title = "t"\nsummary = "s"\n[[step]]\ntext = "x"\ncaption = "A caption."\n', encoding="utf-8")
+    (tmp_path / "fr").mkdir()
+    french = tmp_path / "fr" / "toy.toml"
+    monkeypatch.setattr("relviz.lessons.resource_dir", lambda kind: tmp_path)
+    french.write_text('[[step]]\ncaption = "Une légende."\n', encoding="utf-8")
+    assert translated(Lesson.load(english), "fr").steps[0].caption == "Une légende."
+    french.write_text(f'[[step]]\ncaption = "{"é" * (CAPTION_MAX_CHARACTERS + 1)}"\n', encoding="utf-8")
+    with pytest.raises(LessonError) as error:
+        translated(Lesson.load(english), "fr")
+    assert error.value.field == "caption" and f"at most {CAPTION_MAX_CHARACTERS}" in str(error.value)
 
 
 def test_the_json_in_french(capsys):
