@@ -10,6 +10,7 @@ import re
 import pytest
 
 from relviz.cli import main
+from relviz.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
 from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
 FRENCH = sorted(lesson_names())[:4]  # lessons 00–03
@@ -110,3 +111,35 @@ def test_the_json_in_french(capsys):
     lessons = json.loads(capsys.readouterr().out)
     assert lessons["language"] == "fr"
     assert lessons["lessons"][0]["steps"][1]["title"] == "L'anneau d'Einstein"
+
+
+def linked_terms(html_text):
+    return re.findall(r'href="glossary:([^"]+)"', html_text)
+
+
+def test_every_french_glossary_term_is_linked_in_the_french_lessons_once_per_text():
+    texts = [step.text for name in lesson_names() for step in load_lesson(name, "fr").steps]
+    linked = [linked_terms(narration_html(text, language="fr")) for text in texts]
+    assert {term for links in linked for term in links} == {term.name for term in TERMS["fr"].values()}
+    assert all(len(links) == len(set(links)) for links in linked)
+
+
+def test_the_french_glossary_defines_the_same_terms_with_the_same_numbers():
+    assert TERMS["fr"].keys() == GLOSSARY.keys()
+    drifted = [term for term, entry in TERMS["fr"].items()
+               if numbers(entry.definition, "fr") != numbers(GLOSSARY[term], "en")]
+    assert not drifted, drifted
+    untranslated = [term for term, entry in TERMS["fr"].items() if ENGLISH.search(entry.definition)]
+    assert not untranslated, untranslated
+
+
+def test_french_narration_links_inflected_and_elided_terms_to_their_entry():
+    shown = narration_html("Des anneaux d'Einstein, puis l'horizon et les observateurs statiques ; "
+                           "un anneau d'Einstein.", language="fr")
+    assert linked_terms(shown) == ["anneau d'Einstein", "horizon", "observateur statique"]
+    assert "l'<a href=\"glossary:horizon\">horizon</a>" in shown
+    assert glossary_term("Sphère des photons", "fr") == "sphère des photons"
+    assert glossary_term("photon sphere", "fr") is None and glossary_term("sphère des photons") is None
+    assert term_html("anneau d'Einstein", "fr").startswith("<b>anneau d'Einstein</b>\u00a0: L'anneau")
+    assert linked_terms(narration_html("the Einstein ring")) == ["Einstein ring"]  # English stays the default
+    assert linked_terms(narration_html("Der Einsteinring, the Einstein ring", language="de")) == []
