@@ -13,7 +13,7 @@ from relviz.cli import main
 from relviz.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
 from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
-FRENCH = lesson_names()[:8]  # TEMP
+FRENCH = lesson_names()[:9]  # TEMP
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}
 SAME_IN_BOTH = re.compile(r"^[rv] = [\d.,]+ [Mc]$")  # a step title that is a formula ("r = 4 M")
 ENGLISH = re.compile(r"\b(?:the|and|of|is|are|you|your|with|from|into|which|this|that|its|light|sky|hole|ring|"
