@@ -13,7 +13,7 @@ from relviz.cli import main
 from relviz.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
 from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
-FRENCH = lesson_names()[:9]  # TEMP
+FRENCH = lesson_names()[:10]  # TEMP
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}
 SAME_IN_BOTH = re.compile(r"^[rv] = [\d.,]+ [Mc]$")  # a step title that is a formula ("r = 4 M")
 ENGLISH = re.compile(r"\b(?:the|and|of|is|are|you|your|with|from|into|which|this|that|its|light|sky|hole|ring|"
@@ -62,9 +62,13 @@ def test_lessons_00_to_03_are_french_throughout_with_the_same_numbers(name):
     assert not any(re.search(r"\d\.\d", text) for _, text in words(french))  # decimal commas
 
 
-def test_a_lesson_without_a_translation_stays_english_and_an_unknown_language_is_refused():
-    english = load_lesson("09_radial_plunge")
-    assert load_lesson("09_radial_plunge", "fr") == english
+def test_a_lesson_without_a_translation_stays_english_and_an_unknown_language_is_refused(tmp_path, monkeypatch):
+    (tmp_path / "toy.toml").write_text('title = "t"\nsummary = "s"\n[[step]]\ntext = "x"\n', encoding="utf-8")
+    (tmp_path / "fr").mkdir()
+    monkeypatch.setattr("relviz.lessons.resource_dir", lambda kind: tmp_path)
+    english = Lesson.load(tmp_path / "toy.toml")
+    assert translated(english, "fr") == english
+    monkeypatch.undo()
     with pytest.raises(LessonError) as error:
         load_lesson("00_welcome", "xx")
     assert error.value.field == "language"
