@@ -1,6 +1,7 @@
-"""The lessons in French: 00–03 translated whole (every word a student or teacher reads), the same
-numbers as the English (written with a decimal comma), the same scenes and answers; a translation
-file's errors name their field; the JSON and the worksheet come in French."""
+"""The lessons in French: all eleven translated whole (every word a student or teacher reads, the
+presenting captions included), the same numbers as the English (written with a decimal comma), the
+same scenes and answers; a translation file's errors name their field; the JSON comes in French; the
+glossary in French, linked from the French narration, with the English definitions' numbers."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from relviz.cli import main
 from relviz.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
 from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
-FRENCH = lesson_names()[:10]  # TEMP
+FRENCH = lesson_names()  # all eleven lessons
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}
 SAME_IN_BOTH = re.compile(r"^[rv] = [\d.,]+ [Mc]$")  # a step title that is a formula ("r = 4 M")
 ENGLISH = re.compile(r"\b(?:the|and|of|is|are|you|your|with|from|into|which|this|that|its|light|sky|hole|ring|"
@@ -44,7 +45,7 @@ def numbers(text, language):
 
 
 @pytest.mark.parametrize("name", FRENCH)
-def test_lessons_00_to_03_are_french_throughout_with_the_same_numbers(name):
+def test_every_lesson_is_french_throughout_with_the_same_numbers(name):
     assert "fr" in languages()
     english, french = load_lesson(name), load_lesson(name, "fr")
     pairs = list(zip(words(english), words(french)))
