@@ -194,15 +194,15 @@ def test_the_lessons_in_french(window):
     panel.questions[1].number.setText("28,9")  # a decimal comma is read as the number it is
     panel.questions[1].check_button.click()
     assert outcome(panel.questions[1]).startswith("✔")
-    panel.show_lesson("09_radial_plunge", 0)  # not translated: English
-    assert shown_text(panel.text).startswith("You fall radially")
+    panel.show_lesson("09_radial_plunge", 0)  # every lesson is translated
+    assert shown_text(panel.text).startswith("Vous tombez radialement")
     panel.set_language("en")
     assert panel.chooser.itemText(0).startswith("Welcome")
 
 
-@pytest.mark.parametrize("language, lessons", [("en", 11), ("fr", 4)])
+@pytest.mark.parametrize("language, lessons", [("en", 11), ("fr", 11)])
 def test_the_lessons_and_their_questions_fit_the_panel_at_1024x768(sized_window, language, lessons):
-    """Every step (in French: of lessons 00–03), its narration whole without scrolling and no word
+    """Every step, in English and in French, its narration whole without scrolling and no word
     wider than the panel (as tests/gui/test_layout.py asks of the English); its questions tab,
     raised, cuts no text either."""
     from PySide6.QtWidgets import QApplication, QDockWidget
