@@ -31,12 +31,12 @@ WORDS = {  # the worksheet's own words, by language (a lesson's words come from 
            "find": "Find it", "mark": "Mark it on the picture (in the window, click it: relviz judges the click).",
            "hint": "Hint", "before": "before the step's switches: predict first", "view": "the step's view",
            "step": "Step", "teacher": "Teacher note", "answers": "teacher's copy, with answers",
-           "sheet": "worksheet", "name": "Name", "date": "Date", "decimal": "."},
+           "sheet": "worksheet", "name": "Name", "date": "Date", "decimal": ".", "colon": ":"},
     "fr": {"predict": " (prédisez avant de regarder)", "answer": "Réponse", "right": "juste", "wrong": "faux",
-           "find": "Trouvez", "mark": "Marquez-le sur l'image (dans la fenêtre, cliquez dessus : relviz juge le clic).",
-           "hint": "Indice", "before": "avant les changements de l'étape : prédisez d'abord", "view": "la vue de l'étape",
+           "find": "À trouver", "mark": "Marquez-le sur l'image (dans la fenêtre, cliquez dessus\u00a0: relviz juge le clic).",
+           "hint": "Indice", "before": "avant les changements de l'étape\u00a0: prédisez d'abord", "view": "la vue de l'étape",
            "step": "Étape", "teacher": "Note pour l'enseignant", "answers": "exemplaire de l'enseignant, avec les réponses",
-           "sheet": "fiche d'exercices", "name": "Nom", "date": "Date", "decimal": ","},
+           "sheet": "fiche d'exercices", "name": "Nom", "date": "Date", "decimal": ",", "colon": "\u00a0:"},
 }
 FIND_WORDS = {"image": "a star's image", "ring": "a ring", "edge": "an edge", "bluest": "the bluest light",
               "reddest": "the reddest light"}
@@ -137,28 +137,29 @@ def _question_html(number: int, question: Question, answers: bool, words: dict[s
              f'{words["predict"] if question.predict else ""}</p>']
     if question.numeric:
         unit = f" {_text(question.unit)}" if question.unit else ""
-        parts.append(f'<div class="answer-space"></div><p>{words["answer"]}:{unit and " ______" + unit}</p>')
+        parts.append(f'<div class="answer-space"></div><p>{words["answer"]}{words["colon"]}{unit and " ______" + unit}</p>')
     else:
         items = "".join(f'<li><span class="box"></span>{_text(choice)}</li>' for choice in question.choices)
         parts.append(f'<ol class="choices">{items}</ol>')
     if answers:
         if question.numeric:
             answer = question.answer_text().replace(".", words["decimal"])  # numbers as a person there reads them
-            parts.append(f'<p class="answer">{words["answer"]}: {_text(answer)}. '
+            parts.append(f'<p class="answer">{words["answer"]}{words["colon"]} {_text(answer)}. '
                          f'{_text(question.explain[0])}</p>')
         else:
             explained = "".join(f"<li>{'<b>' + words['right'] + '</b>' if index == question.answer else words['wrong']}"
-                                f": {_text(text)}</li>" for index, text in enumerate(question.explain))
-            parts.append(f'<div class="answer">{words["answer"]}: {chr(ord("A") + question.answer)}. '
+                                f"{words['colon']} {_text(text)}</li>" for index, text in enumerate(question.explain))
+            parts.append(f'<div class="answer">{words["answer"]}{words["colon"]} {chr(ord("A") + question.answer)}. '
                          f'<ol class="choices">{explained}</ol></div>')
     return "".join(parts) + "</div>"
 
 
 def _task_html(number: int, task: Task, answers: bool, words: dict[str, str]) -> str:
-    parts = [f'<div class="task"><p class="prompt">{words["find"]} {number}: {_text(task.prompt)}</p>'
+    parts = [f'<div class="task"><p class="prompt">{words["find"]} {number}{words["colon"]} {_text(task.prompt)}</p>'
              f'<p>{words["mark"]}</p>']
     if answers:
-        parts.append(f'<p class="answer">{words["hint"]}: {_text(task.hint)} {words["answer"]}: {_text(task.explain)}</p>')
+        parts.append(f'<p class="answer">{words["hint"]}{words["colon"]} {_text(task.hint)} '
+                     f'{words["answer"]}{words["colon"]} {_text(task.explain)}</p>')
     return "".join(parts) + "</div>"
 
 
@@ -172,8 +173,8 @@ def worksheet_html(lesson: Lesson, answers: bool, render: Callable[[Sequence[Sce
     for number, (step, image) in enumerate(zip(lesson.steps, images), start=1):
         waiting = step.predicting() and not answers
         caption = words["before"] if waiting else words["view"]
-        body = [f'<section class="step"><h2>{words["step"]} {number}: {_text(step.title)}</h2>',
-                f'<figure><img src="{picture_data_url(image)}" alt="{words["step"]} {number}: {html.escape(step.title)}">'
+        body = [f'<section class="step"><h2>{words["step"]} {number}{words["colon"]} {_text(step.title)}</h2>',
+                f'<figure><img src="{picture_data_url(image)}" alt="{words["step"]} {number}{words["colon"]} {html.escape(step.title)}">'
                 f'<figcaption>{caption}</figcaption></figure>']
         # a prediction is asked before the text that gives it away (in the student's copy)
         predictions = [question for question in step.questions if question.predict and waiting]
@@ -189,13 +190,13 @@ def worksheet_html(lesson: Lesson, answers: bool, render: Callable[[Sequence[Sce
             task_number += 1
             body.append(_task_html(task_number, task, answers, words))
         if answers and step.teacher:
-            body.append(f'<p class="teacher">{words["teacher"]}: {_text(step.teacher)}</p>')
+            body.append(f'<p class="teacher">{words["teacher"]}{words["colon"]} {_text(step.teacher)}</p>')
         sections.append("".join(body) + "</section>")
     copy = words["answers"] if answers else words["sheet"]
     return (f'<!DOCTYPE html>\n<html lang="{html.escape(language)}"><head><meta charset="utf-8">'
             f"<title>{html.escape(lesson.title)} ({copy})</title><style>{STYLE}</style></head><body>"
             f"<h1>{_text(lesson.title)}</h1><p><i>relviz {copy}.</i> {_text(lesson.summary)}</p>"
-            f"<p>{words['name']}: ____________________ &nbsp; {words['date']}: __________</p>"
+            f"<p>{words['name']}{words['colon']} ____________________ &nbsp; {words['date']}{words['colon']} __________</p>"
             + "\n".join(sections) + "</body></html>\n")
 
 

@@ -5,9 +5,11 @@ glossary in French, linked from the French narration, with the English definitio
 
 from __future__ import annotations
 
+import html
 import json
 import re
 
+import numpy as np
 import pytest
 
 from relviz.cli import main
@@ -148,3 +150,16 @@ def test_french_narration_links_inflected_and_elided_terms_to_their_entry():
     assert term_html("anneau d'Einstein", "fr").startswith("<b>anneau d'Einstein</b>\u00a0: L'anneau")
     assert linked_terms(narration_html("the Einstein ring")) == ["Einstein ring"]  # English stays the default
     assert linked_terms(narration_html("Der Einsteinring, the Einstein ring", language="de")) == []
+
+
+@pytest.mark.parametrize("answers", [False, True], ids=["student", "teacher"])
+def test_the_french_worksheet_has_no_english_and_french_colons(answers):
+    from relviz.worksheet import worksheet_html
+
+    lesson = load_lesson("02_light_bending", "fr")
+    page = worksheet_html(lesson, answers, lambda scenes: [np.zeros((4, 4, 3), np.uint8)] * len(scenes), "fr")
+    text = html.unescape(re.sub(r"<style>.*?</style>|<[^>]+>", " ", page, flags=re.DOTALL))
+    assert not ENGLISH.search(text), ENGLISH.findall(text)
+    assert "Étape 2\u00a0: La déviation de la lumière" in text
+    assert ("Réponse\u00a0: 28,9" in text) == answers  # a decimal comma in the answer too
+    assert not re.search(r"[^\u00a0]:", text.replace("data:", "")), re.findall(r".{12}[^\u00a0]:.{12}", text)
