@@ -295,7 +295,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="open with the view divided (D): without the effect switched on last, and with it")
     p.add_argument("--labels", action="store_true", help="open with the labels on (L)")
     p.add_argument("--language", default=None, metavar="LANG",
-                   help="the window's and the lessons' language: en, or fr (the window and lessons 00-03; "
+                   help="the window's and the lessons' language: en, or fr (the window and every lesson; "
                         "default: the system's language where relviz has it, else en)")
     p.set_defaults(run=_gui)
 
