@@ -440,8 +440,7 @@ class LessonPanel(QWidget):
             self.text.setText("<i>" + html.escape(self.tr("Predict first: answer the question below. The step's "
                                                           "view and its text follow your answer.")) + "</i>")
         else:
-            # the glossary is English: its links only in English text
-            self.text.setText(narration_html(step.text, links=self.language == "en", link_colour=LINK_COLOUR))
+            self.text.setText(narration_html(step.text, links=True, language=self.language, link_colour=LINK_COLOUR))
         self.term.hide()
         self.teacher.setText(step.teacher or self.tr("No teacher note for this step."))
         self.tabs.setCurrentIndex(QUESTIONS_TAB if self.waiting else TEXT_TAB)
@@ -505,9 +504,9 @@ class LessonPanel(QWidget):
 
     def show_term(self, link: str) -> None:
         """Show the glossary entry of a linked term below the text."""
-        term = glossary_term(link.removeprefix(GLOSSARY_SCHEME))
+        term = glossary_term(link.removeprefix(GLOSSARY_SCHEME), self.language)
         if term is not None:
-            self.term.setText(term_html(term))
+            self.term.setText(term_html(term, self.language))
             self.term.show()
 
     def _show_teacher(self) -> None:
