@@ -39,6 +39,7 @@ from PySide6.QtWidgets import (
 )
 
 from relviz import __version__
+from relviz.glossary import keep_together
 from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects, effect_name
 from relviz.gui.i18n import number, translate
 from relviz.gui.lesson_panel import LessonPanel
@@ -294,8 +295,10 @@ class ViewArea(QWidget):
     def _caption_html(self, scale: float) -> str:
         title, text, _ = self._caption_parts
         title_points, text_points = (points * scale for points in CAPTION_POINTS)
-        html = f"<p style='font-size:{title_points:.1f}pt; font-weight:bold; color:#ffd24a'>{escape(title)}</p>"
-        return html + (f"<p style='font-size:{text_points:.1f}pt'>{escape(text)}</p>" if text else "")
+        # kept together as the narration is: "1 + z", "3.1 M" and French "mot :" never break
+        html = (f"<p style='font-size:{title_points:.1f}pt; font-weight:bold; color:#ffd24a'>"
+                f"{keep_together(escape(title))}</p>")
+        return html + (f"<p style='font-size:{text_points:.1f}pt'>{keep_together(escape(text))}</p>" if text else "")
 
     def place_overlays(self) -> None:
         """The caption along the bottom of the view, or its top where the bottom would cover one of

@@ -4,6 +4,7 @@ the step's caption; the keys of a presentation clicker step through the lesson; 
 from __future__ import annotations
 
 import re
+from html import escape
 import subprocess
 import sys
 
@@ -12,6 +13,8 @@ import pytest
 from PIL import Image
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
+
+from relviz.glossary import keep_together
 
 LESSON = "05_multiple_images"
 
@@ -30,6 +33,11 @@ def press(qtbot, window, key) -> None:
     QApplication.processEvents()
 
 
+def shown(text: str) -> str:
+    """A caption's words as its rich text holds them (escaped, kept together as the narration is)."""
+    return keep_together(escape(text))
+
+
 def coverage(window) -> float:
     view = window.viewport
     return view.width() * view.height() / (window.width() * window.height())
@@ -45,7 +53,7 @@ def test_f5_presents_the_view_alone_with_the_steps_caption_and_esc_leaves(qtbot,
     assert not any(dock.isVisible() for dock in window.docks.values())
     caption = window.view_area.caption
     step = window.lesson_panel.lesson.steps[0]
-    assert caption.isVisible() and step.title in caption.text()
+    assert caption.isVisible() and shown(step.title) in caption.text()
     assert window.viewport.geometry().contains(caption.geometry())  # over the view, not beside it
     press(qtbot, window, Qt.Key.Key_C)
     assert not caption.isVisible()
@@ -66,12 +74,12 @@ def test_clicker_keys_step_through_the_lesson_and_the_caption_follows(qtbot, les
     steps = window.lesson_panel.lesson.steps
     press(qtbot, window, forward)
     assert window.lesson_panel.step_index == 1
-    assert steps[1].title in window.view_area.caption.text()
+    assert shown(steps[1].title) in window.view_area.caption.text()
     assert window.model.scene == steps[1].scene_at(0.0)
     assert not window.player.playing  # Space steps while presenting; it does not play proper time
     press(qtbot, window, back)
     assert window.lesson_panel.step_index == 0
-    assert steps[0].title in window.view_area.caption.text()
+    assert shown(steps[0].title) in window.view_area.caption.text()
     press(qtbot, window, back)  # before the first step: stays
     assert window.lesson_panel.step_index == 0
 

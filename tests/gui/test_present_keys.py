@@ -15,6 +15,7 @@ from PySide6.QtWidgets import QApplication
 
 from relviz.gui.viewport import REFINE_DELAY_MS
 from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, covered, curve_name_box, strip_badges
+from relviz.glossary import keep_together
 from relviz.labels import view_labels
 from relviz.named_sky import CURVES, RING, SILHOUETTE
 from relviz.lessons import lesson_names, load_lesson
@@ -221,7 +222,7 @@ def test_the_caption_covers_at_most_a_quarter_of_the_view_on_every_step(qtbot, p
             window.lesson_panel.show_step(index) if window.lesson_panel.lesson.name == name \
                 else window.lesson_panel.show_lesson(name, index)
             caption = window.view_area.caption
-            assert caption.isVisible() and step.caption and escape(step.caption) in caption.text(), (name, index)
+            assert caption.isVisible() and step.caption and keep_together(escape(step.caption)) in caption.text(), (name, index)
             share = caption.width() * caption.height() / (view.width() * view.height())
             assert share <= 0.25, (name, index + 1, share)
             assert caption.heightForWidth(caption.width()) <= caption.height(), (name, index + 1)  # not cut
