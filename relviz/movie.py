@@ -266,15 +266,18 @@ class MovieWriter:
             raise RuntimeError(f"movie: cannot run ffmpeg {executable!r} ({error.strerror or error}); "
                                "reinstall imageio-ffmpeg or point IMAGEIO_FFMPEG_EXE at an ffmpeg") from None
         self._frames: queue.Queue[bytes | None] = queue.Queue(maxsize=QUEUED_FRAMES)
+        self._delivered = False  # set by the feeder once ffmpeg has taken every frame and the end
         self._feeder = threading.Thread(target=self._feed, name="ffmpeg frames", daemon=True)
         self._feeder.start()
 
     def _feed(self) -> None:
-        """(The feeder thread) write each queued frame to ffmpeg; at None, close its input."""
+        """(The feeder thread) write each queued frame to ffmpeg; at None, close its input and mark
+        every frame delivered (``_delivered``)."""
         try:
             while (frame := self._frames.get()) is not None:
                 self._process.stdin.write(frame)
             self._process.stdin.close()
+            self._delivered = True
         except (OSError, ValueError):  # ffmpeg quit (or was killed): send() and close() say why
             pass
 
@@ -284,8 +287,8 @@ class MovieWriter:
         self._queue(np.ascontiguousarray(image, dtype=np.uint8).tobytes())
 
     def close(self) -> None:
-        """Finish the movie: an OSError with ffmpeg's own last words if it failed, a RuntimeError if
-        it hung or wrote nothing."""
+        """Finish the movie: an OSError with ffmpeg's own last words if it failed, or if it quit (even
+        with status 0) before it had taken every frame; a RuntimeError if it hung or wrote nothing."""
         self._queue(None)
         try:
             status = self._process.wait(timeout=FFMPEG_TIMEOUT_S)
@@ -298,6 +301,8 @@ class MovieWriter:
             self._log.seek(0)
             lines = self._log.read().decode(errors="replace").strip().splitlines()
             raise OSError(f"ffmpeg failed (exit status {status}): {lines[-1] if lines else 'no message'}")
+        if not self._delivered:
+            raise OSError("ffmpeg quit before the last frame")
         if not self.path.is_file() or self.path.stat().st_size == 0:
             raise RuntimeError("movie: ffmpeg ended (exit status 0) without writing the movie")
 
@@ -313,9 +318,8 @@ class MovieWriter:
                     self.release()
                     raise RuntimeError(f"movie: ffmpeg took no frame for {FFMPEG_TIMEOUT_S:g} s and was "
                                        "stopped") from None
-        if frame is not None:  # ffmpeg quit early: its status and message say why
+        if frame is not None:  # ffmpeg quit early: close() raises with its status and message
             self.close()
-            raise OSError("ffmpeg quit before the last frame")
 
     def release(self) -> None:
         """Stop ffmpeg if it still runs (after a failure, a hang or Ctrl-C: the movie is discarded);

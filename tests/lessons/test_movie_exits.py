@@ -105,6 +105,20 @@ def test_ffmpeg_that_stops_reading_is_stopped_after_the_timeout(tmp_path, monkey
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_ffmpeg_that_quits_with_status_0_before_the_last_frame_keeps_the_previous_movie(
+        tmp_path, monkeypatch, capsys, previous_movie, offscreen_gl):  # noqa: F811
+    """The feeder swallowed the broken pipe of the last frames and close() asked only for ffmpeg's
+    status and a non-empty file: 24 of 25 frames were committed as the movie, "wrote … 25 frames"."""
+    lesson = write_lesson(tmp_path)
+    frames, frame_bytes = frame_count(Lesson.load(lesson), [1, 2], 8.0, 0.0), 320 * 240 * 3  # > a pipe's buffer
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(
+        tmp_path, f'head -c {(frames - 1) * frame_bytes} > /dev/null; for last; do :; done; echo movie > "$last"')))
+    assert main(movie_argv(lesson, "--movie", previous_movie, size="320x240")) == 2
+    err = capsys.readouterr().err
+    assert f"{previous_movie}: cannot write (ffmpeg quit before the last frame); the previous file is unchanged" in err
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
 def test_a_missing_ffmpeg_is_named_as_the_problem_not_the_movie(tmp_path, monkeypatch, capsys, previous_movie):
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(tmp_path / "no-such-ffmpeg"))
     assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
