@@ -18,7 +18,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Iterator, Sequence
-from contextlib import ExitStack
+from contextlib import ExitStack, contextmanager
 from fractions import Fraction
 from pathlib import Path
 from typing import TextIO
@@ -194,6 +194,7 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
     written atomically (relviz.outputs): the movie to a temporary file renamed over ``movie`` once
     ffmpeg has finished it without error, the frames into a temporary folder moved into
     ``frames_dir`` once all are written; a failure or Ctrl-C leaves the previous movie and frames.
+    A frame that cannot be written (a full disk) is an OSError naming the frames folder, not the movie.
     """
     from relviz.outputs import atomic_file, check_folder, check_output, held_interrupt, staged_folder
     from relviz.render.png import write_png
@@ -211,7 +212,7 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
             raise ValueError(f"size: H.264 needs an even width and height (got {width}x{height})")
     if frames_dir is not None:
         check_folder(frames_dir, "frames")
-    with ExitStack() as outputs:
+    with _frames_named(frames_dir), ExitStack() as outputs:
         writer = None
         if movie is not None:
             writer = MovieWriter(outputs.enter_context(atomic_file(movie)), size, fps)
@@ -222,10 +223,12 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
             for number, frame_scene, image, repeat in rendered_frames(lesson, numbers, fps, size, hold, captions):
                 for _ in range(repeat):
                     if folder is not None:
-                        write_png(folder / f"frame_{bar.done:05d}.png", image, frame_scene,
-                                  {"relviz-lesson": lesson.name, "relviz-step": str(number),
-                                                          "relviz-caption": step_caption(lesson, number)},
-                                  atomic=False)
+                        try:
+                            write_png(folder / f"frame_{bar.done:05d}.png", image, frame_scene,
+                                      {"relviz-lesson": lesson.name, "relviz-step": str(number),
+                                       "relviz-caption": step_caption(lesson, number)}, atomic=False)
+                        except OSError as error:
+                            raise _FrameWriteError(error) from None
                     if writer is not None:
                         writer.send(image)
                     bar.advance()
@@ -236,6 +239,24 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
         with held_interrupt():  # the movie and the frames are moved into place together
             outputs.close()
     return bar.done, seconds
+
+
+class _FrameWriteError(Exception):
+    """An OSError writing a PNG frame, carried past the movie's atomic_file (which reports every
+    OSError of its block as the movie's) to _frames_named."""
+
+    def __init__(self, error: OSError):
+        super().__init__(error)
+        self.reason = error.strerror or str(error)
+
+
+@contextmanager
+def _frames_named(frames_dir: str | Path | None) -> Iterator[None]:
+    """A frame's write error raised as an OSError naming the frames folder."""
+    try:
+        yield
+    except _FrameWriteError as failed:
+        raise OSError(f"frames: {frames_dir}: cannot write ({failed.reason})") from None
 
 
 class MovieWriter:

@@ -180,6 +180,34 @@ def test_a_shorter_export_into_a_frames_folder_leaves_no_stale_frames(tmp_path, 
     assert sorted(p.name for p in frames.iterdir()) == [f"frame_{index:05d}.png" for index in range(expected)]
 
 
+def test_a_full_disk_under_the_frames_is_named_as_the_frames_not_the_movie(tmp_path, monkeypatch, capsys,
+                                                                           previous_movie, offscreen_gl):  # noqa: F811
+    """The movie's atomic_file took the frame's OSError for its own: "out.mp4: cannot write (No space
+    left on device); the previous file is unchanged", and the frames folder went unnamed."""
+    import errno
+
+    import relviz.render.png
+
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "frame_00000.png").write_bytes(b"the previous frame")
+    real, written = relviz.render.png.write_png, []
+
+    def disk_fills(path, *args, **kwargs):
+        if len(written) == 3:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+        written.append(path)
+        return real(path, *args, **kwargs)
+
+    monkeypatch.setattr(relviz.render.png, "write_png", disk_fills)
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie, "--frames", frames)) == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        f"relviz lesson: error: frames: {frames}: cannot write (No space left on device); nothing was written "
+        f"({previous_movie} is unchanged, {frames} is unchanged)")
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+    assert [p.name for p in frames.iterdir()] == ["frame_00000.png"]
+
+
 # -- bounded work, captions, fonts, progress -----------------------------------------------------------
 
 def test_a_steps_scenes_are_built_one_at_a_time(tmp_path, monkeypatch):
