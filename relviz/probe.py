@@ -10,7 +10,8 @@ import numpy as np
 from relviz.physics import naive
 from relviz.physics.optics import E_R, LocalObserver, image_order, tangential_unit, trace
 from relviz.physics.orbits import make_trajectory
-from relviz.physics.rays import ORIGIN_NAMES, OTHER_SKY, SKY, five_point_slope, lens_factor, sky_azimuth
+from relviz.physics.rays import (ORIGIN_NAMES, OTHER_SKY, SKY, critical_look_angles, five_point_slope, lens_factor,
+                                 one_sided_slope, sky_azimuth)
 
 PROBE_OBSERVERS = ("static", "free-fall", "circular")
 METHODS = ("exact", "naive")
@@ -51,7 +52,7 @@ def probe(kind: str, r: float, look_deg: float, around_deg: float = 0.0,
         ray = naive.trace_ray(observer.r, psi, extension=extension)
         origin, phi_inf = ray.origin, ray.phi_inf
         if origin in (SKY, OTHER_SKY):
-            amplification *= _naive_lensing_ratio(observer.r, psi, phi_inf, float(rays.phi_inf[0]))
+            amplification *= _naive_lensing_ratio(observer.r, psi, phi_inf, float(rays.phi_inf[0]), extension)
     from_sky = origin in (SKY, OTHER_SKY)
     return {
         "observer": kind,
@@ -73,10 +74,22 @@ def probe(kind: str, r: float, look_deg: float, around_deg: float = 0.0,
     }
 
 
-def _naive_lensing_ratio(r, psi, phi_naive, phi_exact, h=1e-4):
-    """Ratio of the naive to the exact lens factor (rays.lens_factor), both slopes by differences."""
-    naive_slope = five_point_slope(lambda p: naive.trace_ray(r, p).phi_inf, psi, h)
-    exact_slope = five_point_slope(lambda p: sky_azimuth(r, p), psi, h)
+def _naive_lensing_ratio(r, psi, phi_naive, phi_exact, extension="collapse"):
+    """Ratio of the naive to the exact lens factor (rays.lens_factor), both slopes by the same
+    differences of φ∞, whose points stay on the ray's branch and in [0, π]: a step of 1e-4 rad, or
+    an eighth of the distance to the silhouette edge (critical_look_angles) where that is less;
+    five points across ψ = 0 on φ∞'s odd extension φ∞(−ψ) = −φ∞(ψ); one-sided within two steps of π."""
+    psi_a, psi_b = critical_look_angles(r)
+    distance = min(abs(psi - psi_a), abs(psi - psi_b) if r < 2.0 else math.inf)
+    h = min(1e-4, distance / 8.0)
+
+    def slope(azimuth):
+        if psi + 2.0 * h > math.pi:
+            return one_sided_slope(azimuth, psi, -h)
+        return five_point_slope(lambda p: math.copysign(1.0, p) * azimuth(abs(p)), psi, h)
+
+    naive_slope = slope(lambda p: naive.trace_ray(r, p, extension=extension).phi_inf)
+    exact_slope = slope(lambda p: float(sky_azimuth(r, p)))
     return float(lens_factor(psi, phi_naive, naive_slope) / lens_factor(psi, phi_exact, exact_slope))
 
 

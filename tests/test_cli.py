@@ -73,6 +73,25 @@ def test_probe_naive_method_agrees_with_exact(capsys):
     assert naive["amplification"] == pytest.approx(exact["amplification"], rel=1e-4)
 
 
+EDGE_30 = 180.0 - math.degrees(math.asin(BC * math.sqrt(1 - 2 / 30.0) / 30.0))  # a static observer's at r = 30
+
+
+@pytest.mark.parametrize("args, closed_form", [
+    (["--observer", "static", "--r", "10", "--look", "0"], 0.8),  # along the axis: f = A = 1 − 2/r
+    (["--observer", "free-fall", "--r", "1", "--look", "180", "--spacetime", "maximal"], (np.sqrt(2) - 1) ** 2),
+    (["--observer", "static", "--r", "30", "--look", f"{EDGE_30 - 1e-5!r}"], None),  # 1e-5° inside the edge
+])
+def test_probe_naive_lens_factor_on_the_axes_and_at_the_edge(capsys, args, closed_form):
+    """The naive f took differences at ψ ± 2·10⁻⁴ rad: on the axes ψ = 0 and π that was "error: psi must
+    lie in [0, π]", within 4·10⁻⁴ rad of the edge the stencil crossed it and f was nan."""
+    exact = probe_json(capsys, *args)
+    naive = probe_json(capsys, *args, "--method", "naive")
+    assert naive["origin"] == exact["origin"] != "horizon"
+    assert naive["amplification"] == pytest.approx(exact["amplification"], rel=1e-4)
+    if closed_form is not None:
+        assert naive["amplification"] == pytest.approx(closed_form, rel=1e-9)
+
+
 @pytest.mark.parametrize("args, field", [
     (["--observer", "static", "--r", "1.5", "--look", "10"], "r:"),
     (["--observer", "static", "--r", "-1", "--look", "10"], "r:"),
