@@ -251,6 +251,7 @@ def table_benchmark(radii=(1000.0, 30.0, 6.0, 3.0, 2.5, 2.0001, 2.0, 1.0, 1e-3),
 
 MOVIE_LESSON, MOVIE_SIZE = "09_radial_plunge", (320, 240)  # issue 9: ≥ 15 frames per second here
 WINDOW_LESSON, WINDOW_STEP = "09_radial_plunge", 4
+WINDOW_TIMEOUT_S = 600.0  # a window that has not reported its frame rate by then is stopped
 
 
 def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOVIE_SIZE) -> dict:
@@ -286,7 +287,10 @@ def window_benchmark(frames: int = 60, full_resolution: bool = True) -> dict:
         return {"skipped": "no display to open the window on (run the bench under xvfb-run or on a desktop)"}
     command = [sys.executable, "-m", "relviz", "gui", "--lesson", WINDOW_LESSON, "--step", str(WINDOW_STEP),
                "--measure-fps", str(frames)] + ["--full-resolution"] * full_resolution
-    done = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=WINDOW_TIMEOUT_S)
+    except subprocess.TimeoutExpired:  # stopped by run(); the rest of the bench stands
+        return {"skipped": f"the window did not report its frame rate within {WINDOW_TIMEOUT_S:g} s"}
     lines = [line for line in done.stdout.splitlines() if "fps" in line]
     if done.returncode != 0 or not lines:
         return {"skipped": (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]}
@@ -618,9 +622,10 @@ def format_hard_views(result: dict) -> str:
         if "build_ms" in row:
             cost += f", build {row['build_ms']:.1f} ms"
         extra = f"  image rms {row['image_rms']:.2g}" if "image_rms" in row else ""
+        origins = f"{row['origin_differs']:>7d}" if "origin_differs" in row else f"{'—':>7}"  # a count, whole
         lines.append(f"  {method:<24} {cost:>32} {cell(row, 'phi_rad')} {cell(row, 'position_px')} "
                      f"{cell(row, 'one_plus_z_rel')} {cell(row, 'f_rel')} {cell(row, 'f_ring_coefficient', 10)} "
-                     f"{cell(row, 'origin_differs', 7) if 'origin_differs' in row else '—':>7}{extra}")
+                     f"{origins}{extra}")
     return "\n".join(lines)
 
 
@@ -632,7 +637,7 @@ def plot_hard_views(result: dict, path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    families = {"table": [], "naive RK4": [], "GLSL": [], "exact": []}
+    families = {"table": [], "naive RK4": [], "GLSL": []}  # the exact row has no position: its line below
     for method, row in result["summary"].items():
         family = next((f for f in families if method.startswith(f)), None)
         if family is not None and "position_px" in row:
@@ -662,24 +667,38 @@ def plot_hard_views(result: dict, path) -> None:
 
 
 def hard_views_main(argv=None) -> int:
-    """``python -m relviz.bench [--json FILE] [--plot PNG]``: the hard views alone (see hard_view_benchmark)."""
+    """``python -m relviz.bench [--json FILE] [--plot PNG]``: the hard views alone (see hard_view_benchmark).
+    The outputs are checked before the run (minutes) and written atomically (relviz.outputs); a
+    failure is one line."""
     import argparse
     import json
+    import sys
 
+    from relviz.outputs import PNG, atomic_file, check_output
     from relviz.render.gl import Renderer
 
     parser = argparse.ArgumentParser(prog="python -m relviz.bench", description="the hard views of relviz bench, alone")
-    parser.add_argument("--json", help="write the result here")
+    parser.add_argument("--json", help="write the result here (.json)")
     parser.add_argument("--plot", help="draw the error-against-cost plot (PNG) here")
     args = parser.parse_args(argv)
+    try:
+        json_path = check_output(args.json, (".json",), "json") if args.json is not None else None
+        plot_path = check_output(args.plot, PNG, "plot") if args.plot is not None else None
+    except ValueError as error:
+        parser.error(str(error))
     with Renderer(*WINDOW) as renderer:
         result = hard_view_benchmark(renderer)
     print(format_hard_views(result))
-    if args.json:
-        with open(args.json, "w") as out:
-            json.dump(result, out, indent=2)
-    if args.plot:
-        plot_hard_views(result, args.plot)
+    try:
+        if json_path is not None:
+            with atomic_file(json_path) as temporary:
+                temporary.write_text(json.dumps(result, indent=2), encoding="utf-8")
+        if plot_path is not None:
+            with atomic_file(plot_path) as temporary:
+                plot_hard_views(result, temporary)
+    except OSError as error:
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 2
     return 0
 
 
