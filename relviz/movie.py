@@ -39,7 +39,7 @@ DEFAULT_FPS = 24.0
 DEFAULT_MOVIE_SIZE = (320, 240)
 MOVIE_CRF = 25  # libx264's constant rate factor (imageio-ffmpeg's quality 5)
 MOVIE_SUFFIXES = (".mp4", ".m4v", ".mov", ".mkv")  # containers that hold H.264
-FRAME_NAMES = r"frame_\d{5}\.png"  # the PNG frames: a new export replaces the whole set
+FRAME_NAMES = r"frame_\d{5,}\.png"  # the PNG frames (frame_name): a new export replaces the whole set
 FFMPEG_TIMEOUT_S = 60.0  # ffmpeg taking no frame, or not finishing after the last, this long has hung
 QUEUED_FRAMES = 4  # frames waiting for ffmpeg while the next ones render
 
@@ -90,6 +90,12 @@ def step_frames(step: Step, fps: float, hold: float = HOLD_SECONDS) -> Iterator[
 def frame_count(lesson: Lesson, step_numbers: Sequence[int], fps: float, hold: float = HOLD_SECONDS) -> int:
     """Movie frames of those steps at fps (counted without building their scenes)."""
     return sum(repeat for number in step_numbers for _t, repeat in step_schedule(lesson.steps[number - 1], fps, hold))
+
+
+def frame_name(index: int, total: int) -> str:
+    """The PNG file of frame ``index`` (from 0) of ``total``: frame_00042.png, the index padded to the
+    digits of the last one (at least five), so that the names sort in frame order."""
+    return f"frame_{index:0{max(5, len(str(total - 1)))}d}.png"
 
 
 def step_caption(lesson: Lesson, number: int) -> str:
@@ -224,7 +230,7 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
                 for _ in range(repeat):
                     if folder is not None:
                         try:
-                            write_png(folder / f"frame_{bar.done:05d}.png", image, frame_scene,
+                            write_png(folder / frame_name(bar.done, bar.total), image, frame_scene,
                                       {"relviz-lesson": lesson.name, "relviz-step": str(number),
                                        "relviz-caption": step_caption(lesson, number)}, atomic=False)
                         except OSError as error:

@@ -5,6 +5,7 @@ and a progress bar that redraws in place only on a terminal."""
 
 import io
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -19,7 +20,8 @@ from PIL import ImageFont
 import relviz.movie
 from relviz.cli import main
 from relviz.lessons import Lesson
-from relviz.movie import ProgressBar, burn_caption, caption_size, frame_count, step_caption, step_frames
+from relviz.movie import (FRAME_NAMES, ProgressBar, burn_caption, caption_size, frame_count, frame_name,
+                          step_caption, step_frames)
 
 LESSON = '''\
 title = "Speeding up"
@@ -206,6 +208,17 @@ def test_a_full_disk_under_the_frames_is_named_as_the_frames_not_the_movie(tmp_p
         f"({previous_movie} is unchanged, {frames} is unchanged)")
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
     assert [p.name for p in frames.iterdir()] == ["frame_00000.png"]
+
+
+def test_frame_names_sort_in_frame_order_past_99999_frames(tmp_path):
+    """A 600 s step at 240 fps has 144 001 frames: frame_99999.png was followed by frame_100000.png,
+    which sorts before frame_10001.png, and FRAME_NAMES (five digits) left such frames behind as stale."""
+    lesson = Lesson.load(write_lesson(tmp_path, seconds=600.0))
+    total = frame_count(lesson, [1, 2], 240.0, 0.0)
+    assert total > 100_000
+    names = [frame_name(index, total) for index in (0, 9, 10_000, 10_001, 99_999, 100_000, total - 1)]
+    assert sorted(names) == names and all(re.fullmatch(FRAME_NAMES, name) for name in names)
+    assert frame_name(24, 25) == "frame_00024.png" and re.fullmatch(FRAME_NAMES, "frame_100000.png")
 
 
 # -- bounded work, captions, fonts, progress -----------------------------------------------------------
