@@ -295,7 +295,13 @@ class MovieWriter:
         self._frames: queue.Queue[bytes | None] = queue.Queue(maxsize=QUEUED_FRAMES)
         self._delivered = False  # set by the feeder once ffmpeg has taken every frame and the end
         self._feeder = threading.Thread(target=self._feed, name="ffmpeg frames", daemon=True)
-        self._feeder.start()
+        try:
+            self._feeder.start()
+        except BaseException:  # no thread (or Ctrl-C): nobody would release() this ffmpeg
+            self._process.kill()
+            self._process.wait()
+            self._log.close()
+            raise
 
     def _feed(self) -> None:
         """(The feeder thread) write each queued frame to ffmpeg; at None, close its input and mark

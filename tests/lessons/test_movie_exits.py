@@ -121,6 +121,28 @@ def test_ffmpeg_that_quits_with_status_0_before_the_last_frame_keeps_the_previou
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_ffmpeg_is_stopped_when_its_feeder_thread_cannot_start(tmp_path, monkeypatch, capsys, previous_movie,
+                                                               offscreen_gl):  # noqa: F811
+    """MovieWriter ran ffmpeg, then failed to start the feeder before export_lesson could register
+    its release(): the ffmpeg, in its own session, outlived relviz."""
+    import threading
+
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "exec sleep 600")))
+    pid_file = tmp_path / "ffmpeg.pid"
+
+    def cannot_start(thread):
+        deadline = time.monotonic() + 60
+        while not (pid_file.exists() and pid_file.read_text().strip()) and time.monotonic() < deadline:
+            time.sleep(0.01)  # ffmpeg runs
+        raise RuntimeError("can't start new thread")
+
+    monkeypatch.setattr(threading.Thread, "start", cannot_start)
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
+    assert "can't start new thread" in capsys.readouterr().err
+    assert gone(pid_file)
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
 def test_a_missing_ffmpeg_is_named_as_the_problem_not_the_movie(tmp_path, monkeypatch, capsys, previous_movie):
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(tmp_path / "no-such-ffmpeg"))
     assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
