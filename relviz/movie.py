@@ -267,8 +267,8 @@ def _frames_named(frames_dir: str | Path | None) -> Iterator[None]:
 
 class MovieWriter:
     """H.264 (libx264, yuv420p) through the ffmpeg that imageio-ffmpeg ships (or IMAGEIO_FFMPEG_EXE):
-    send (H, W, 3) uint8 frames, then close(), which fails unless ffmpeg exited with status 0 and
-    wrote a movie that is not empty.
+    send (H, W, 3) uint8 frames, then close(), which fails unless ffmpeg took every frame, exited with
+    status 0 and wrote a movie that is not empty.
 
     ffmpeg is not trusted to behave: it runs in its own process group (a Ctrl-C reaches relviz
     alone, which stops it), a thread feeds it the frames while relviz renders the next ones (the
