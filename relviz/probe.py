@@ -15,6 +15,7 @@ from relviz.physics.rays import (ORIGIN_NAMES, OTHER_SKY, SKY, critical_look_ang
 
 PROBE_OBSERVERS = ("static", "free-fall", "circular")
 METHODS = ("exact", "naive")
+NAIVE_R_FAR = 1e8  # where the naive method's rays end (naive.trace_ray's r_far): the observer must be within half
 
 
 def probe_observer(kind: str, r: float) -> LocalObserver:
@@ -44,12 +45,15 @@ def probe(kind: str, r: float, look_deg: float, around_deg: float = 0.0,
     if method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(METHODS)} (got {method!r})")
     observer = probe_observer(kind, r)
+    if method == "naive" and not observer.r < NAIVE_R_FAR / 2:
+        raise ValueError(f"r: the naive method traces rays out to r = {NAIVE_R_FAR:g}: r must be below "
+                         f"{NAIVE_R_FAR / 2:g} (got {r:g})")
     direction = viewing_direction(look_deg, around_deg, observer.direction_of_motion)
     rays = trace(observer, direction[None], extension=extension)
     origin, phi_inf, amplification = int(rays.origin[0]), float(rays.phi_inf[0]), float(rays.amplification[0])
     psi = float(rays.psi[0])
     if method == "naive":
-        ray = naive.trace_ray(observer.r, psi, extension=extension)
+        ray = naive.trace_ray(observer.r, psi, extension=extension, r_far=NAIVE_R_FAR)
         origin, phi_inf = ray.origin, ray.phi_inf
         if origin in (SKY, OTHER_SKY):
             amplification *= _naive_lensing_ratio(observer.r, psi, phi_inf, float(rays.phi_inf[0]), extension)
@@ -88,7 +92,7 @@ def _naive_lensing_ratio(r, psi, phi_naive, phi_exact, extension="collapse"):
             return one_sided_slope(azimuth, psi, -h)
         return five_point_slope(lambda p: math.copysign(1.0, p) * azimuth(abs(p)), psi, h)
 
-    naive_slope = slope(lambda p: naive.trace_ray(r, p, extension=extension).phi_inf)
+    naive_slope = slope(lambda p: naive.trace_ray(r, p, extension=extension, r_far=NAIVE_R_FAR).phi_inf)
     exact_slope = slope(lambda p: float(sky_azimuth(r, p)))
     return float(lens_factor(psi, phi_naive, naive_slope) / lens_factor(psi, phi_exact, exact_slope))
 

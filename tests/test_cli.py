@@ -98,6 +98,7 @@ def test_probe_naive_lens_factor_on_the_axes_and_at_the_edge(capsys, args, close
     (["--observer", "circular", "--r", "3", "--look", "10"], "r:"),
     (["--observer", "free-fall", "--r", "0", "--look", "10"], "r:"),
     (["--observer", "static", "--r", "5", "--look", "200"], "look:"),
+    (["--observer", "static", "--r", "1e8", "--look", "10", "--method", "naive"], "r:"),  # was "r_far: …"
 ])
 def test_probe_bad_arguments_give_one_line_naming_the_argument(capsys, args, field):
     assert main(["probe", *args]) == 2
