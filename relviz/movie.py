@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import queue
+import signal
 import subprocess
 import sys
 import tempfile
@@ -333,7 +334,9 @@ class MovieWriter:
         if status != 0:
             self._log.seek(0)
             lines = self._log.read().decode(errors="replace").strip().splitlines()
-            raise OSError(f"ffmpeg failed (exit status {status}): {lines[-1] if lines else 'no message'}")
+            killer = {number.value: number.name for number in signal.Signals}.get(-status, f"signal {-status}")
+            how = f"killed by {killer}" if status < 0 else f"exit status {status}"  # Popen's status: −signal
+            raise OSError(f"ffmpeg failed ({how}): {lines[-1] if lines else 'no message'}")
         if not self._delivered:
             raise OSError("ffmpeg quit before the last frame")
         if not self.path.is_file() or self.path.stat().st_size == 0:

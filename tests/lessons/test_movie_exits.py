@@ -143,6 +143,16 @@ def test_ffmpeg_is_stopped_when_its_feeder_thread_cannot_start(tmp_path, monkeyp
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_ffmpeg_killed_by_a_signal_is_said_so(tmp_path, monkeypatch, capsys, previous_movie,
+                                              offscreen_gl):  # noqa: F811
+    """Popen's status of a killed ffmpeg is minus the signal: the error read "exit status -9"."""
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "head -c 1000 > /dev/null; kill -KILL $$")))
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
+    assert (f"{previous_movie}: cannot write (ffmpeg failed (killed by SIGKILL): no message); the previous file is "
+            "unchanged") in capsys.readouterr().err
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
 def test_a_missing_ffmpeg_is_named_as_the_problem_not_the_movie(tmp_path, monkeypatch, capsys, previous_movie):
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(tmp_path / "no-such-ffmpeg"))
     assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
