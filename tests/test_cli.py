@@ -17,6 +17,7 @@ from PIL import Image, PngImagePlugin
 from relviz.cli import main
 from relviz.render.png import SCENE_KEY, read_png_scene
 from relviz.scene import Scene
+from relviz.physics.orbits import R_MAX, STATIC_R_MAX
 from relviz.physics.spacetime import CRITICAL_IMPACT_PARAMETER as BC
 
 KEYS = {"origin", "phi_inf_deg", "impact_parameter", "one_plus_z", "amplification", "image_order"}
@@ -253,14 +254,19 @@ def test_probe_json_is_valid_json_with_null_where_there_is_no_value(capsys, monk
     assert result["one_plus_z"] == pytest.approx(np.sqrt(1 - 2 / 6))
 
 
-def test_probe_json_far_away_parses_strictly(capsys):
-    """r = 1e154 (issue 11 item 9): whatever the physics gives there, the output is strict JSON."""
-    status = main(["probe", "--observer", "static", "--r", "1e154", "--look", "90", "--json"])
-    captured = capsys.readouterr()
-    if status == 0:
-        json.loads(captured.out, parse_constant=lambda name: pytest.fail(f"{name} in the JSON"))
-    else:
-        assert status == 2 and len(captured.err.strip().splitlines()) == 1
+@pytest.mark.parametrize("observer, r_max", [("static", STATIC_R_MAX), ("free-fall", R_MAX), ("circular", R_MAX)])
+def test_probe_json_far_away_parses_strictly(capsys, observer, r_max):
+    """Issue 11 item 9: at the largest r each observer takes the output is strict JSON and nearly flat
+    optics (φ∞ = look and 1 + z = 1 but for the aberration and Doppler shift of a speed ≤ √(2/r));
+    r = 1e154 is one line naming r. (The test asked r = 1e154 alone and took JSON or an error: since
+    r was bounded its JSON half never ran.)"""
+    far = probe_json(capsys, "--observer", observer, "--r", f"{r_max:g}", "--look", "90")
+    speed = math.sqrt(2.0 / r_max)
+    assert far["phi_inf_deg"] == pytest.approx(90.0, abs=math.degrees(2 * speed))
+    assert far["one_plus_z"] == pytest.approx(1.0, abs=2 * speed)
+    assert main(["probe", "--observer", observer, "--r", "1e154", "--look", "90", "--json"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"relviz probe: error: r: must be at most {r_max:g} in magnitude (got 1e+154)"]
 
 
 @pytest.mark.parametrize("argv", [
