@@ -334,8 +334,8 @@ class MovieWriter:
         if status != 0:
             self._log.seek(0)
             lines = self._log.read().decode(errors="replace").strip().splitlines()
-            killer = {number.value: number.name for number in signal.Signals}.get(-status, f"signal {-status}")
-            how = f"killed by {killer}" if status < 0 else f"exit status {status}"  # Popen's status: −signal
+            how = f"exit status {status}" if status > 0 else "killed by " + {  # Popen's status: −signal
+                number.value: number.name for number in signal.Signals}.get(-status, f"signal {-status}")
             raise OSError(f"ffmpeg failed ({how}): {lines[-1] if lines else 'no message'}")
         if not self._delivered:
             raise OSError("ffmpeg quit before the last frame")
