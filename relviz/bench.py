@@ -685,7 +685,8 @@ def hard_views_main(argv=None) -> int:
         json_path = check_output(args.json, (".json",), "json") if args.json is not None else None
         plot_path = check_output(args.plot, PNG, "plot") if args.plot is not None else None
     except ValueError as error:
-        parser.error(str(error))
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 2
     with Renderer(*WINDOW) as renderer:
         result = hard_view_benchmark(renderer)
     print(format_hard_views(result))

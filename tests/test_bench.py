@@ -55,10 +55,9 @@ def test_hard_view_outputs_are_checked_before_the_run(option, name, named, tmp_p
     minutes of measurement lost."""
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(relviz.bench, "hard_view_benchmark", lambda renderer: pytest.fail("the run started"))
-    with pytest.raises(SystemExit) as done:
-        hard_views_main([option, name])
-    assert done.value.code == 2
-    assert named in capsys.readouterr().err.strip().splitlines()[-1]
+    assert hard_views_main([option, name]) == 2
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and error[0].startswith(f"python -m relviz.bench: error: {named}")
     assert list(tmp_path.iterdir()) == []
 
 
