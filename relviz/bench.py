@@ -154,11 +154,8 @@ def _stats(errors) -> dict:
 def sky_accuracy(renderer, view: View, width: int, height: int, grid: int = 96) -> list[dict]:
     """Sky-direction errors of every method on a grid×grid sample of the frame's pixel centres."""
     scene = view.scene
-    cols = (np.arange(grid) + 0.5) * width / grid
-    rows = (np.arange(grid) + 0.5) * height / grid
-    px, py = np.meshgrid(np.floor(cols) + 0.5, np.floor(rows) + 0.5)
-    n_obs = pixel_to_direction(px, py, width, height, scene.camera.fov, scene.camera.projection) @ view.camera_basis.T
-    exact = trace(view.observer, n_obs, scene.effects, scene.spacetime.extension, None)
+    px, py = sample_pixels(width, height, (grid, grid))
+    exact = trace_pixels(view, px, py, width, height)
     sky = exact.origin == SKY
     reference = exact.sky_direction[sky]
     results = []
@@ -174,11 +171,11 @@ def sky_accuracy(renderer, view: View, width: int, height: int, grid: int = 96) 
         table = DeflectionTable.build(r, samples)
         build_ms = 1e3 * (time.perf_counter() - start)
         start = time.perf_counter()
-        rays = trace(view.observer, n_obs, scene.effects, scene.spacetime.extension, table)
+        rays = trace_pixels(view, px, py, width, height, table)
         lookup_ms = 1e3 * (time.perf_counter() - start)
         results.append({"method": "table (numpy, Hermite)", "setting": f"{samples} samples",
                         "sky_arcsec": _stats(_angle_arcsec(rays.sky_direction[sky], reference)),
-                        "ms": build_ms, "lookup_ms_per_mray": lookup_ms * 1e6 / n_obs[..., 0].size,
+                        "ms": build_ms, "lookup_ms_per_mray": lookup_ms * 1e6 / px.size,
                         "rays": int(sky.sum())})
     start = time.perf_counter()
     gl_sky = renderer.sky_directions(view)
