@@ -254,7 +254,8 @@ WINDOW_TIMEOUT_S = 600.0  # a window that has not reported its frame rate by the
 def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOVIE_SIZE) -> dict:
     """The lesson's movie exported as ``relviz lesson NAME --movie`` does it (one renderer and its
     tables for all frames, ffmpeg encoding in its own process beside the rendering): frames written
-    per second, and how many distinct frames were rendered (a held frame is rendered once)."""
+    per second, and how many distinct frames were rendered (a held frame is rendered once); where
+    the export fails (no ffmpeg, a full disk), why not, so that the rest of the bench stands."""
     import io
     import tempfile
     from pathlib import Path
@@ -263,8 +264,11 @@ def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOV
     from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_schedule
 
     lesson = load_lesson(lesson_name)
-    with tempfile.TemporaryDirectory() as folder:
-        written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
+    try:
+        with tempfile.TemporaryDirectory() as folder:
+            written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
+    except (RuntimeError, OSError) as error:
+        return {"lesson": lesson_name, "skipped": str(error)}
     rendered = sum(len(step_schedule(step, DEFAULT_FPS, HOLD_SECONDS)) for step in lesson.steps)
     return {"lesson": lesson_name, "size": f"{size[0]}x{size[1]}", "frames_written": written,
             "frames_rendered": rendered, "seconds": seconds, "frames_per_second": written / seconds}
@@ -340,7 +344,9 @@ def format_bench(result: dict) -> str:
                   f"   draw work {row['draw_work_ms_median']:.1f} ({row['draw_work_ms_median'] / off_draw:.2f}x)"
                   for row in black]
     movie = result.get("movie")
-    if movie:
+    if movie and "skipped" in movie:
+        lines.append(f"  movie of {movie['lesson']}: not measured: {movie['skipped']}")
+    elif movie:
         lines.append(f"  movie of {movie['lesson']} at {movie['size']}: {movie['frames_written']} frames "
                      f"({movie['frames_rendered']} rendered, the others held) in {movie['seconds']:.1f} s, "
                      f"{movie['frames_per_second']:.1f} frames/s")

@@ -8,7 +8,8 @@ import subprocess
 import pytest
 
 import relviz.bench
-from relviz.bench import format_hard_views, hard_view_benchmark, hard_views_main, window_benchmark
+from relviz.bench import (bench_scene, format_bench, format_hard_views, frame_benchmark, hard_view_benchmark,
+                          hard_views_main, movie_benchmark, window_benchmark)
 
 
 @pytest.fixture()
@@ -32,6 +33,23 @@ def test_a_window_that_never_reports_is_skipped_and_the_bench_goes_on(monkeypatc
     monkeypatch.setattr(subprocess, "run", hangs)
     assert window_benchmark(frames=5) == {
         "skipped": f"the window did not report its frame rate within {relviz.bench.WINDOW_TIMEOUT_S:g} s"}
+
+
+def test_a_movie_that_cannot_be_made_is_skipped_and_the_bench_goes_on(tmp_path, monkeypatch):
+    """The movie's RuntimeError (no ffmpeg) ended relviz bench after its minutes of frames and views."""
+    from relviz.render.gl import Renderer
+
+    missing = tmp_path / "no-such-ffmpeg"
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(missing))
+    movie = movie_benchmark()
+    assert movie["lesson"] == relviz.bench.MOVIE_LESSON
+    assert movie["skipped"].startswith(f"movie: cannot run ffmpeg '{missing}' (No such file or directory)")
+    with Renderer(16, 16) as renderer:
+        frames = [frame_benchmark(renderer, bench_scene(limit), 1) for limit in (8.0, 14.0)]
+        device = renderer.device
+    result = {"size": "16x16", "renderer": device, "baseline_ms_median": 1.0, "baseline_work_ms_median": 1.0,
+              "frames": frames, "accuracy": [], "movie": movie}
+    assert f"  movie of {movie['lesson']}: not measured: {movie['skipped']}" in format_bench(result).splitlines()
 
 
 def test_the_count_of_rays_whose_origin_differs_is_printed_whole(small_hard_views):
