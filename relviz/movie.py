@@ -11,6 +11,7 @@ a one-line text bar.
 from __future__ import annotations
 
 import math
+import os
 import queue
 import signal
 import subprocess
@@ -299,8 +300,7 @@ class MovieWriter:
         try:
             self._feeder.start()
         except BaseException:  # no thread (or Ctrl-C): nobody would release() this ffmpeg
-            self._process.kill()
-            self._process.wait()
+            self._kill()
             self._log.close()
             raise
 
@@ -357,12 +357,20 @@ class MovieWriter:
         if frame is not None:  # ffmpeg quit early: close() raises with its status and message
             self.close()
 
+    def _kill(self) -> None:
+        """Kill the running ffmpeg with whatever it started (its session's process group, on POSIX: the
+        ffmpeg of a wrapper script would keep the pipe open, and the feeder blocked on it), and reap it."""
+        if hasattr(os, "killpg"):
+            os.killpg(self._process.pid, signal.SIGKILL)  # start_new_session: the group is ffmpeg's pid
+        else:
+            self._process.kill()
+        self._process.wait()
+
     def release(self) -> None:
         """Stop ffmpeg if it still runs (after a failure, a hang or Ctrl-C: the movie is discarded);
         end the feeder; free the log."""
         if self._process.poll() is None:
-            self._process.kill()
-            self._process.wait()
+            self._kill()
         try:
             self._frames.put_nowait(None)  # a feeder waiting for a frame ends
         except queue.Full:

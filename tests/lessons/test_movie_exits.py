@@ -153,6 +153,24 @@ def test_ffmpeg_killed_by_a_signal_is_said_so(tmp_path, monkeypatch, capsys, pre
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_a_wrapper_ffmpeg_that_stops_reading_is_stopped_with_what_it_started(tmp_path, previous_movie,
+                                                                            offscreen_gl):  # noqa: F811
+    """An ffmpeg that is a script running the real one (not exec'd): the kill stopped the script, its
+    child kept the pipe open, the feeder stayed blocked on it and relviz waited forever."""
+    child = tmp_path / "child.pid"
+    env = {**os.environ, "IMAGEIO_FFMPEG_EXE": str(fake_ffmpeg(tmp_path, f"sh -c 'echo $$ > {child}; exec sleep 600'"))}
+    quick = "import sys, relviz.movie, relviz.cli; relviz.movie.FFMPEG_TIMEOUT_S = 1.0; sys.exit(relviz.cli.main(sys.argv[1:]))"
+    done = subprocess.run([sys.executable, "-c", quick, *movie_argv(write_lesson(tmp_path), "--movie", previous_movie,
+                                                                    size="320x240")],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert done.returncode == 2 and "ffmpeg took no frame for 1 s and was stopped" in done.stderr
+    deadline = time.monotonic() + 30  # the killed child is reaped by whoever adopted it
+    while not gone(child) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert gone(tmp_path / "ffmpeg.pid") and gone(child)
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
 def test_a_missing_ffmpeg_is_named_as_the_problem_not_the_movie(tmp_path, monkeypatch, capsys, previous_movie):
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(tmp_path / "no-such-ffmpeg"))
     assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
