@@ -1,6 +1,6 @@
 """``relviz bench`` and ``python -m relviz.bench``: what they print is what they measured, a window that
-never reports does not cost the run, and the hard views' outputs are checked before the minutes of work
-and written atomically, with one line where they cannot be."""
+never reports or a movie that cannot be made does not cost the run, and the hard views' outputs are
+checked before the minutes of work and written atomically, with one line where they cannot be."""
 
 import json
 import subprocess
