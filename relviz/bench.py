@@ -154,11 +154,8 @@ def _stats(errors) -> dict:
 def sky_accuracy(renderer, view: View, width: int, height: int, grid: int = 96) -> list[dict]:
     """Sky-direction errors of every method on a grid×grid sample of the frame's pixel centres."""
     scene = view.scene
-    cols = (np.arange(grid) + 0.5) * width / grid
-    rows = (np.arange(grid) + 0.5) * height / grid
-    px, py = np.meshgrid(np.floor(cols) + 0.5, np.floor(rows) + 0.5)
-    n_obs = pixel_to_direction(px, py, width, height, scene.camera.fov, scene.camera.projection) @ view.camera_basis.T
-    exact = trace(view.observer, n_obs, scene.effects, scene.spacetime.extension, None)
+    px, py = sample_pixels(width, height, (grid, grid))
+    exact = trace_pixels(view, px, py, width, height)
     sky = exact.origin == SKY
     reference = exact.sky_direction[sky]
     results = []
@@ -174,11 +171,11 @@ def sky_accuracy(renderer, view: View, width: int, height: int, grid: int = 96) 
         table = DeflectionTable.build(r, samples)
         build_ms = 1e3 * (time.perf_counter() - start)
         start = time.perf_counter()
-        rays = trace(view.observer, n_obs, scene.effects, scene.spacetime.extension, table)
+        rays = trace_pixels(view, px, py, width, height, table)
         lookup_ms = 1e3 * (time.perf_counter() - start)
         results.append({"method": "table (numpy, Hermite)", "setting": f"{samples} samples",
                         "sky_arcsec": _stats(_angle_arcsec(rays.sky_direction[sky], reference)),
-                        "ms": build_ms, "lookup_ms_per_mray": lookup_ms * 1e6 / n_obs[..., 0].size,
+                        "ms": build_ms, "lookup_ms_per_mray": lookup_ms * 1e6 / px.size,
                         "rays": int(sky.sum())})
     start = time.perf_counter()
     gl_sky = renderer.sky_directions(view)
@@ -251,12 +248,14 @@ def table_benchmark(radii=(1000.0, 30.0, 6.0, 3.0, 2.5, 2.0001, 2.0, 1.0, 1e-3),
 
 MOVIE_LESSON, MOVIE_SIZE = "09_radial_plunge", (320, 240)  # issue 9: ≥ 15 frames per second here
 WINDOW_LESSON, WINDOW_STEP = "09_radial_plunge", 4
+WINDOW_TIMEOUT_S = 600.0  # a window that has not reported its frame rate by then is stopped
 
 
 def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOVIE_SIZE) -> dict:
     """The lesson's movie exported as ``relviz lesson NAME --movie`` does it (one renderer and its
     tables for all frames, ffmpeg encoding in its own process beside the rendering): frames written
-    per second, and how many distinct frames were rendered (a held frame is rendered once)."""
+    per second, and how many distinct frames were rendered (a held frame is rendered once); where
+    the export fails (no ffmpeg, a full disk), why not, so that the rest of the bench stands."""
     import io
     import tempfile
     from pathlib import Path
@@ -265,8 +264,11 @@ def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOV
     from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_schedule
 
     lesson = load_lesson(lesson_name)
-    with tempfile.TemporaryDirectory() as folder:
-        written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
+    try:
+        with tempfile.TemporaryDirectory() as folder:
+            written, seconds = export_lesson(lesson, size=size, movie=Path(folder) / "bench.mp4", stream=io.StringIO())
+    except (RuntimeError, OSError) as error:
+        return {"lesson": lesson_name, "skipped": str(error)}
     rendered = sum(len(step_schedule(step, DEFAULT_FPS, HOLD_SECONDS)) for step in lesson.steps)
     return {"lesson": lesson_name, "size": f"{size[0]}x{size[1]}", "frames_written": written,
             "frames_rendered": rendered, "seconds": seconds, "frames_per_second": written / seconds}
@@ -286,7 +288,10 @@ def window_benchmark(frames: int = 60, full_resolution: bool = True) -> dict:
         return {"skipped": "no display to open the window on (run the bench under xvfb-run or on a desktop)"}
     command = [sys.executable, "-m", "relviz", "gui", "--lesson", WINDOW_LESSON, "--step", str(WINDOW_STEP),
                "--measure-fps", str(frames)] + ["--full-resolution"] * full_resolution
-    done = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=WINDOW_TIMEOUT_S)
+    except subprocess.TimeoutExpired:  # stopped by run(); the rest of the bench stands
+        return {"skipped": f"the window did not report its frame rate within {WINDOW_TIMEOUT_S:g} s"}
     lines = [line for line in done.stdout.splitlines() if "fps" in line]
     if done.returncode != 0 or not lines:
         return {"skipped": (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]}
@@ -339,7 +344,9 @@ def format_bench(result: dict) -> str:
                   f"   draw work {row['draw_work_ms_median']:.1f} ({row['draw_work_ms_median'] / off_draw:.2f}x)"
                   for row in black]
     movie = result.get("movie")
-    if movie:
+    if movie and "skipped" in movie:
+        lines.append(f"  movie of {movie['lesson']}: not measured: {movie['skipped']}")
+    elif movie:
         lines.append(f"  movie of {movie['lesson']} at {movie['size']}: {movie['frames_written']} frames "
                      f"({movie['frames_rendered']} rendered, the others held) in {movie['seconds']:.1f} s, "
                      f"{movie['frames_per_second']:.1f} frames/s")
@@ -618,9 +625,10 @@ def format_hard_views(result: dict) -> str:
         if "build_ms" in row:
             cost += f", build {row['build_ms']:.1f} ms"
         extra = f"  image rms {row['image_rms']:.2g}" if "image_rms" in row else ""
+        origins = f"{row['origin_differs']:>7d}" if "origin_differs" in row else f"{'—':>7}"  # a count, whole
         lines.append(f"  {method:<24} {cost:>32} {cell(row, 'phi_rad')} {cell(row, 'position_px')} "
                      f"{cell(row, 'one_plus_z_rel')} {cell(row, 'f_rel')} {cell(row, 'f_ring_coefficient', 10)} "
-                     f"{cell(row, 'origin_differs', 7) if 'origin_differs' in row else '—':>7}{extra}")
+                     f"{origins}{extra}")
     return "\n".join(lines)
 
 
@@ -632,7 +640,7 @@ def plot_hard_views(result: dict, path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    families = {"table": [], "naive RK4": [], "GLSL": [], "exact": []}
+    families = {"table": [], "naive RK4": [], "GLSL": []}  # the exact row has no position: its line below
     for method, row in result["summary"].items():
         family = next((f for f in families if method.startswith(f)), None)
         if family is not None and "position_px" in row:
@@ -662,24 +670,39 @@ def plot_hard_views(result: dict, path) -> None:
 
 
 def hard_views_main(argv=None) -> int:
-    """``python -m relviz.bench [--json FILE] [--plot PNG]``: the hard views alone (see hard_view_benchmark)."""
+    """``python -m relviz.bench [--json FILE] [--plot PNG]``: the hard views alone (see hard_view_benchmark).
+    The outputs are checked before the run (minutes) and written atomically (relviz.outputs); a
+    failure is one line."""
     import argparse
     import json
+    import sys
 
+    from relviz.outputs import PNG, atomic_file, check_output
     from relviz.render.gl import Renderer
 
     parser = argparse.ArgumentParser(prog="python -m relviz.bench", description="the hard views of relviz bench, alone")
-    parser.add_argument("--json", help="write the result here")
+    parser.add_argument("--json", help="write the result here (.json)")
     parser.add_argument("--plot", help="draw the error-against-cost plot (PNG) here")
     args = parser.parse_args(argv)
+    try:
+        json_path = check_output(args.json, (".json",), "json") if args.json is not None else None
+        plot_path = check_output(args.plot, PNG, "plot") if args.plot is not None else None
+    except ValueError as error:
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 2
     with Renderer(*WINDOW) as renderer:
         result = hard_view_benchmark(renderer)
     print(format_hard_views(result))
-    if args.json:
-        with open(args.json, "w") as out:
-            json.dump(result, out, indent=2)
-    if args.plot:
-        plot_hard_views(result, args.plot)
+    try:
+        if json_path is not None:
+            with atomic_file(json_path) as temporary:
+                temporary.write_text(json.dumps(result, indent=2), encoding="utf-8")
+        if plot_path is not None:
+            with atomic_file(plot_path) as temporary:
+                plot_hard_views(result, temporary)
+    except OSError as error:
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -11,14 +11,16 @@ a one-line text bar.
 from __future__ import annotations
 
 import math
+import os
 import queue
+import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 from collections.abc import Iterator, Sequence
-from contextlib import ExitStack
+from contextlib import ExitStack, contextmanager
 from fractions import Fraction
 from pathlib import Path
 from typing import TextIO
@@ -39,7 +41,7 @@ DEFAULT_FPS = 24.0
 DEFAULT_MOVIE_SIZE = (320, 240)
 MOVIE_CRF = 25  # libx264's constant rate factor (imageio-ffmpeg's quality 5)
 MOVIE_SUFFIXES = (".mp4", ".m4v", ".mov", ".mkv")  # containers that hold H.264
-FRAME_NAMES = r"frame_\d{5}\.png"  # the PNG frames: a new export replaces the whole set
+FRAME_NAMES = r"frame_\d{5,}\.png"  # the PNG frames (frame_name): a new export replaces the whole set
 FFMPEG_TIMEOUT_S = 60.0  # ffmpeg taking no frame, or not finishing after the last, this long has hung
 QUEUED_FRAMES = 4  # frames waiting for ffmpeg while the next ones render
 
@@ -90,6 +92,12 @@ def step_frames(step: Step, fps: float, hold: float = HOLD_SECONDS) -> Iterator[
 def frame_count(lesson: Lesson, step_numbers: Sequence[int], fps: float, hold: float = HOLD_SECONDS) -> int:
     """Movie frames of those steps at fps (counted without building their scenes)."""
     return sum(repeat for number in step_numbers for _t, repeat in step_schedule(lesson.steps[number - 1], fps, hold))
+
+
+def frame_name(index: int, total: int) -> str:
+    """The PNG file of frame ``index`` (from 0) of ``total``: frame_00042.png, the index padded to the
+    digits of the last one (at least five), so that the names sort in frame order."""
+    return f"frame_{index:0{max(5, len(str(total - 1)))}d}.png"
 
 
 def step_caption(lesson: Lesson, number: int) -> str:
@@ -194,6 +202,7 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
     written atomically (relviz.outputs): the movie to a temporary file renamed over ``movie`` once
     ffmpeg has finished it without error, the frames into a temporary folder moved into
     ``frames_dir`` once all are written; a failure or Ctrl-C leaves the previous movie and frames.
+    A frame that cannot be written (a full disk) is an OSError naming the frames folder, not the movie.
     """
     from relviz.outputs import atomic_file, check_folder, check_output, held_interrupt, staged_folder
     from relviz.render.png import write_png
@@ -211,7 +220,7 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
             raise ValueError(f"size: H.264 needs an even width and height (got {width}x{height})")
     if frames_dir is not None:
         check_folder(frames_dir, "frames")
-    with ExitStack() as outputs:
+    with _frames_named(frames_dir), ExitStack() as outputs:
         writer = None
         if movie is not None:
             writer = MovieWriter(outputs.enter_context(atomic_file(movie)), size, fps)
@@ -222,10 +231,12 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
             for number, frame_scene, image, repeat in rendered_frames(lesson, numbers, fps, size, hold, captions):
                 for _ in range(repeat):
                     if folder is not None:
-                        write_png(folder / f"frame_{bar.done:05d}.png", image, frame_scene,
-                                  {"relviz-lesson": lesson.name, "relviz-step": str(number),
-                                                          "relviz-caption": step_caption(lesson, number)},
-                                  atomic=False)
+                        try:
+                            write_png(folder / frame_name(bar.done, bar.total), image, frame_scene,
+                                      {"relviz-lesson": lesson.name, "relviz-step": str(number),
+                                       "relviz-caption": step_caption(lesson, number)}, atomic=False)
+                        except OSError as error:
+                            raise _FrameWriteError(error) from None
                     if writer is not None:
                         writer.send(image)
                     bar.advance()
@@ -238,10 +249,28 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
     return bar.done, seconds
 
 
+class _FrameWriteError(Exception):
+    """An OSError writing a PNG frame, carried past the movie's atomic_file (which reports every
+    OSError of its block as the movie's) to _frames_named."""
+
+    def __init__(self, error: OSError):
+        super().__init__(error)
+        self.reason = error.strerror or str(error)
+
+
+@contextmanager
+def _frames_named(frames_dir: str | Path | None) -> Iterator[None]:
+    """A frame's write error raised as an OSError naming the frames folder."""
+    try:
+        yield
+    except _FrameWriteError as failed:
+        raise OSError(f"frames: {frames_dir}: cannot write ({failed.reason})") from None
+
+
 class MovieWriter:
     """H.264 (libx264, yuv420p) through the ffmpeg that imageio-ffmpeg ships (or IMAGEIO_FFMPEG_EXE):
-    send (H, W, 3) uint8 frames, then close(), which fails unless ffmpeg exited with status 0 and
-    wrote a movie that is not empty.
+    send (H, W, 3) uint8 frames, then close(), which fails unless ffmpeg took every frame, exited with
+    status 0 and wrote a movie that is not empty.
 
     ffmpeg is not trusted to behave: it runs in its own process group (a Ctrl-C reaches relviz
     alone, which stops it), a thread feeds it the frames while relviz renders the next ones (the
@@ -266,15 +295,23 @@ class MovieWriter:
             raise RuntimeError(f"movie: cannot run ffmpeg {executable!r} ({error.strerror or error}); "
                                "reinstall imageio-ffmpeg or point IMAGEIO_FFMPEG_EXE at an ffmpeg") from None
         self._frames: queue.Queue[bytes | None] = queue.Queue(maxsize=QUEUED_FRAMES)
+        self._delivered = False  # set by the feeder once ffmpeg has taken every frame and the end
         self._feeder = threading.Thread(target=self._feed, name="ffmpeg frames", daemon=True)
-        self._feeder.start()
+        try:
+            self._feeder.start()
+        except BaseException:  # no thread (or Ctrl-C): nobody would release() this ffmpeg
+            self._kill()
+            self._log.close()
+            raise
 
     def _feed(self) -> None:
-        """(The feeder thread) write each queued frame to ffmpeg; at None, close its input."""
+        """(The feeder thread) write each queued frame to ffmpeg; at None, close its input and mark
+        every frame delivered (``_delivered``)."""
         try:
             while (frame := self._frames.get()) is not None:
                 self._process.stdin.write(frame)
             self._process.stdin.close()
+            self._delivered = True
         except (OSError, ValueError):  # ffmpeg quit (or was killed): send() and close() say why
             pass
 
@@ -284,8 +321,8 @@ class MovieWriter:
         self._queue(np.ascontiguousarray(image, dtype=np.uint8).tobytes())
 
     def close(self) -> None:
-        """Finish the movie: an OSError with ffmpeg's own last words if it failed, a RuntimeError if
-        it hung or wrote nothing."""
+        """Finish the movie: an OSError with ffmpeg's own last words if it failed, or if it quit (even
+        with status 0) before it had taken every frame; a RuntimeError if it hung or wrote nothing."""
         self._queue(None)
         try:
             status = self._process.wait(timeout=FFMPEG_TIMEOUT_S)
@@ -297,7 +334,11 @@ class MovieWriter:
         if status != 0:
             self._log.seek(0)
             lines = self._log.read().decode(errors="replace").strip().splitlines()
-            raise OSError(f"ffmpeg failed (exit status {status}): {lines[-1] if lines else 'no message'}")
+            how = f"exit status {status}" if status > 0 else "killed by " + {  # Popen's status: −signal
+                number.value: number.name for number in signal.Signals}.get(-status, f"signal {-status}")
+            raise OSError(f"ffmpeg failed ({how}): {lines[-1] if lines else 'no message'}")
+        if not self._delivered:
+            raise OSError("ffmpeg quit before the last frame")
         if not self.path.is_file() or self.path.stat().st_size == 0:
             raise RuntimeError("movie: ffmpeg ended (exit status 0) without writing the movie")
 
@@ -313,16 +354,23 @@ class MovieWriter:
                     self.release()
                     raise RuntimeError(f"movie: ffmpeg took no frame for {FFMPEG_TIMEOUT_S:g} s and was "
                                        "stopped") from None
-        if frame is not None:  # ffmpeg quit early: its status and message say why
+        if frame is not None:  # ffmpeg quit early: close() raises with its status and message
             self.close()
-            raise OSError("ffmpeg quit before the last frame")
+
+    def _kill(self) -> None:
+        """Kill the running ffmpeg with whatever it started (its session's process group, on POSIX: the
+        ffmpeg of a wrapper script would keep the pipe open, and the feeder blocked on it), and reap it."""
+        if hasattr(os, "killpg"):
+            os.killpg(self._process.pid, signal.SIGKILL)  # start_new_session: the group is ffmpeg's pid
+        else:
+            self._process.kill()
+        self._process.wait()
 
     def release(self) -> None:
         """Stop ffmpeg if it still runs (after a failure, a hang or Ctrl-C: the movie is discarded);
         end the feeder; free the log."""
         if self._process.poll() is None:
-            self._process.kill()
-            self._process.wait()
+            self._kill()
         try:
             self._frames.put_nowait(None)  # a feeder waiting for a frame ends
         except queue.Full:

@@ -17,6 +17,7 @@ from PIL import Image, PngImagePlugin
 from relviz.cli import main
 from relviz.render.png import SCENE_KEY, read_png_scene
 from relviz.scene import Scene
+from relviz.physics.orbits import R_MAX, STATIC_R_MAX
 from relviz.physics.spacetime import CRITICAL_IMPACT_PARAMETER as BC
 
 KEYS = {"origin", "phi_inf_deg", "impact_parameter", "one_plus_z", "amplification", "image_order"}
@@ -73,12 +74,32 @@ def test_probe_naive_method_agrees_with_exact(capsys):
     assert naive["amplification"] == pytest.approx(exact["amplification"], rel=1e-4)
 
 
+EDGE_30 = 180.0 - math.degrees(math.asin(BC * math.sqrt(1 - 2 / 30.0) / 30.0))  # a static observer's at r = 30
+
+
+@pytest.mark.parametrize("args, closed_form", [
+    (["--observer", "static", "--r", "10", "--look", "0"], 0.8),  # along the axis: f = A = 1 − 2/r
+    (["--observer", "free-fall", "--r", "1", "--look", "180", "--spacetime", "maximal"], (np.sqrt(2) - 1) ** 2),
+    (["--observer", "static", "--r", "30", "--look", f"{EDGE_30 - 1e-5!r}"], None),  # 1e-5° inside the edge
+])
+def test_probe_naive_lens_factor_on_the_axes_and_at_the_edge(capsys, args, closed_form):
+    """The naive f took differences at ψ ± 2·10⁻⁴ rad: on the axes ψ = 0 and π that was "error: psi must
+    lie in [0, π]", within 4·10⁻⁴ rad of the edge the stencil crossed it and f was nan."""
+    exact = probe_json(capsys, *args)
+    naive = probe_json(capsys, *args, "--method", "naive")
+    assert naive["origin"] == exact["origin"] != "horizon"
+    assert naive["amplification"] == pytest.approx(exact["amplification"], rel=1e-4)
+    if closed_form is not None:
+        assert naive["amplification"] == pytest.approx(closed_form, rel=1e-9)
+
+
 @pytest.mark.parametrize("args, field", [
     (["--observer", "static", "--r", "1.5", "--look", "10"], "r:"),
     (["--observer", "static", "--r", "-1", "--look", "10"], "r:"),
     (["--observer", "circular", "--r", "3", "--look", "10"], "r:"),
     (["--observer", "free-fall", "--r", "0", "--look", "10"], "r:"),
     (["--observer", "static", "--r", "5", "--look", "200"], "look:"),
+    (["--observer", "static", "--r", "1e8", "--look", "10", "--method", "naive"], "r:"),  # was "r_far: …"
 ])
 def test_probe_bad_arguments_give_one_line_naming_the_argument(capsys, args, field):
     assert main(["probe", *args]) == 2
@@ -233,14 +254,19 @@ def test_probe_json_is_valid_json_with_null_where_there_is_no_value(capsys, monk
     assert result["one_plus_z"] == pytest.approx(np.sqrt(1 - 2 / 6))
 
 
-def test_probe_json_far_away_parses_strictly(capsys):
-    """r = 1e154 (issue 11 item 9): whatever the physics gives there, the output is strict JSON."""
-    status = main(["probe", "--observer", "static", "--r", "1e154", "--look", "90", "--json"])
-    captured = capsys.readouterr()
-    if status == 0:
-        json.loads(captured.out, parse_constant=lambda name: pytest.fail(f"{name} in the JSON"))
-    else:
-        assert status == 2 and len(captured.err.strip().splitlines()) == 1
+@pytest.mark.parametrize("observer, r_max", [("static", STATIC_R_MAX), ("free-fall", R_MAX), ("circular", R_MAX)])
+def test_probe_json_far_away_parses_strictly(capsys, observer, r_max):
+    """Issue 11 item 9: at the largest r each observer takes the output is strict JSON and nearly flat
+    optics (φ∞ = look and 1 + z = 1 but for the aberration and Doppler shift of a speed ≤ √(2/r));
+    r = 1e154 is one line naming r. (The test asked r = 1e154 alone and took JSON or an error: since
+    r was bounded its JSON half never ran.)"""
+    far = probe_json(capsys, "--observer", observer, "--r", f"{r_max:g}", "--look", "90")
+    speed = math.sqrt(2.0 / r_max)
+    assert far["phi_inf_deg"] == pytest.approx(90.0, abs=math.degrees(2 * speed))
+    assert far["one_plus_z"] == pytest.approx(1.0, abs=2 * speed)
+    assert main(["probe", "--observer", observer, "--r", "1e154", "--look", "90", "--json"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"relviz probe: error: r: must be at most {r_max:g} in magnitude (got 1e+154)"]
 
 
 @pytest.mark.parametrize("argv", [

@@ -5,6 +5,7 @@ and a progress bar that redraws in place only on a terminal."""
 
 import io
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -19,7 +20,8 @@ from PIL import ImageFont
 import relviz.movie
 from relviz.cli import main
 from relviz.lessons import Lesson
-from relviz.movie import ProgressBar, burn_caption, caption_size, frame_count, step_caption, step_frames
+from relviz.movie import (FRAME_NAMES, ProgressBar, burn_caption, caption_size, frame_count, frame_name,
+                          step_caption, step_frames)
 
 LESSON = '''\
 title = "Speeding up"
@@ -105,6 +107,70 @@ def test_ffmpeg_that_stops_reading_is_stopped_after_the_timeout(tmp_path, monkey
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_ffmpeg_that_quits_with_status_0_before_the_last_frame_keeps_the_previous_movie(
+        tmp_path, monkeypatch, capsys, previous_movie, offscreen_gl):  # noqa: F811
+    """The feeder swallowed the broken pipe of the last frames and close() asked only for ffmpeg's
+    status and a non-empty file: 24 of 25 frames were committed as the movie, "wrote … 25 frames"."""
+    lesson = write_lesson(tmp_path)
+    frames, frame_bytes = frame_count(Lesson.load(lesson), [1, 2], 8.0, 0.0), 320 * 240 * 3  # > a pipe's buffer
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(
+        tmp_path, f'head -c {(frames - 1) * frame_bytes} > /dev/null; for last; do :; done; echo movie > "$last"')))
+    assert main(movie_argv(lesson, "--movie", previous_movie, size="320x240")) == 2
+    err = capsys.readouterr().err
+    assert f"{previous_movie}: cannot write (ffmpeg quit before the last frame); the previous file is unchanged" in err
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
+def test_ffmpeg_is_stopped_when_its_feeder_thread_cannot_start(tmp_path, monkeypatch, capsys, previous_movie,
+                                                               offscreen_gl):  # noqa: F811
+    """MovieWriter ran ffmpeg, then failed to start the feeder before export_lesson could register
+    its release(): the ffmpeg, in its own session, outlived relviz."""
+    import threading
+
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "exec sleep 600")))
+    pid_file = tmp_path / "ffmpeg.pid"
+
+    def cannot_start(thread):
+        deadline = time.monotonic() + 60
+        while not (pid_file.exists() and pid_file.read_text().strip()) and time.monotonic() < deadline:
+            time.sleep(0.01)  # ffmpeg runs
+        raise RuntimeError("can't start new thread")
+
+    monkeypatch.setattr(threading.Thread, "start", cannot_start)
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
+    assert "can't start new thread" in capsys.readouterr().err
+    assert gone(pid_file)
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
+def test_ffmpeg_killed_by_a_signal_is_said_so(tmp_path, monkeypatch, capsys, previous_movie,
+                                              offscreen_gl):  # noqa: F811
+    """Popen's status of a killed ffmpeg is minus the signal: the error read "exit status -9"."""
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "head -c 1000 > /dev/null; kill -KILL $$")))
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
+    assert (f"{previous_movie}: cannot write (ffmpeg failed (killed by SIGKILL): no message); the previous file is "
+            "unchanged") in capsys.readouterr().err
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
+def test_a_wrapper_ffmpeg_that_stops_reading_is_stopped_with_what_it_started(tmp_path, previous_movie,
+                                                                            offscreen_gl):  # noqa: F811
+    """An ffmpeg that is a script running the real one (not exec'd): the kill stopped the script, its
+    child kept the pipe open, the feeder stayed blocked on it and relviz waited forever."""
+    child = tmp_path / "child.pid"
+    env = {**os.environ, "IMAGEIO_FFMPEG_EXE": str(fake_ffmpeg(tmp_path, f"sh -c 'echo $$ > {child}; exec sleep 600'"))}
+    quick = "import sys, relviz.movie, relviz.cli; relviz.movie.FFMPEG_TIMEOUT_S = 1.0; sys.exit(relviz.cli.main(sys.argv[1:]))"
+    done = subprocess.run([sys.executable, "-c", quick, *movie_argv(write_lesson(tmp_path), "--movie", previous_movie,
+                                                                    size="320x240")],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert done.returncode == 2 and "ffmpeg took no frame for 1 s and was stopped" in done.stderr
+    deadline = time.monotonic() + 30  # the killed child is reaped by whoever adopted it
+    while not gone(child) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert gone(tmp_path / "ffmpeg.pid") and gone(child)
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+
+
 def test_a_missing_ffmpeg_is_named_as_the_problem_not_the_movie(tmp_path, monkeypatch, capsys, previous_movie):
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(tmp_path / "no-such-ffmpeg"))
     assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie)) == 2
@@ -164,6 +230,45 @@ def test_a_shorter_export_into_a_frames_folder_leaves_no_stale_frames(tmp_path, 
     assert main(movie_argv(lesson_path, "--frames", frames, "--steps", "1")) == 0
     expected = frame_count(Lesson.load(lesson_path), [1], 8.0, 0.0)
     assert sorted(p.name for p in frames.iterdir()) == [f"frame_{index:05d}.png" for index in range(expected)]
+
+
+def test_a_full_disk_under_the_frames_is_named_as_the_frames_not_the_movie(tmp_path, monkeypatch, capsys,
+                                                                           previous_movie, offscreen_gl):  # noqa: F811
+    """The movie's atomic_file took the frame's OSError for its own: "out.mp4: cannot write (No space
+    left on device); the previous file is unchanged", and the frames folder went unnamed."""
+    import errno
+
+    import relviz.render.png
+
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "frame_00000.png").write_bytes(b"the previous frame")
+    real, written = relviz.render.png.write_png, []
+
+    def disk_fills(path, *args, **kwargs):
+        if len(written) == 3:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+        written.append(path)
+        return real(path, *args, **kwargs)
+
+    monkeypatch.setattr(relviz.render.png, "write_png", disk_fills)
+    assert main(movie_argv(write_lesson(tmp_path), "--movie", previous_movie, "--frames", frames)) == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        f"relviz lesson: error: frames: {frames}: cannot write (No space left on device); nothing was written "
+        f"({previous_movie} is unchanged, {frames} is unchanged)")
+    assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
+    assert [p.name for p in frames.iterdir()] == ["frame_00000.png"]
+
+
+def test_frame_names_sort_in_frame_order_past_99999_frames(tmp_path):
+    """A 600 s step at 240 fps has 144 001 frames: frame_99999.png was followed by frame_100000.png,
+    which sorts before frame_10001.png, and FRAME_NAMES (five digits) left such frames behind as stale."""
+    lesson = Lesson.load(write_lesson(tmp_path, seconds=600.0))
+    total = frame_count(lesson, [1, 2], 240.0, 0.0)
+    assert total > 100_000
+    names = [frame_name(index, total) for index in (0, 9, 10_000, 10_001, 99_999, 100_000, total - 1)]
+    assert sorted(names) == names and all(re.fullmatch(FRAME_NAMES, name) for name in names)
+    assert frame_name(24, 25) == "frame_00024.png" and re.fullmatch(FRAME_NAMES, "frame_100000.png")
 
 
 # -- bounded work, captions, fonts, progress -----------------------------------------------------------
