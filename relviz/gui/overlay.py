@@ -164,7 +164,8 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
                  avoid: list[QRectF] = ()) -> None:
     """The angle scale (dotted rings, their angles at the top), the curves and the images' names, on
     a view ``width`` device px wide whose left edge is at ``dx`` (logical px); a curve's name goes
-    where none of ``avoid`` covers it (the strip, the caption) when the curve has such a place."""
+    where none of ``avoid`` covers it (the strip, the caption) when the curve has such a place; an
+    image whose name they would cover keeps its circle only."""
     painter.setBrush(Qt.BrushStyle.NoBrush)
     small = _font(CURVE_NAME_POINTS)
     for ring in labels.scale:
@@ -185,7 +186,7 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
             _boxed_text(painter, box.x(), box.y(), curve_text(curve), small, colour)
     name_font = _font(10, bold=True)
     metrics = QFontMetricsF(name_font)
-    taken: list[QRectF] = []
+    taken: list[QRectF] = list(avoid)  # no name under the strip or the caption: the circle stays
     for image in sorted(labels.images, key=lambda label: label.order):  # the direct images named first
         x, y = image.x / ratio + dx, image.y / ratio
         painter.setPen(QPen(QColor(LABEL_COLOUR), 1.5))
