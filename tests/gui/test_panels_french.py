@@ -14,7 +14,7 @@ import pytest
 from PySide6.QtGui import QAction, QTextDocument
 from PySide6.QtWidgets import QAbstractButton, QComboBox, QGroupBox, QLabel, QLineEdit, QTabWidget, QWidget
 
-from conftest import destroy_now
+from conftest import destroy_now, image_array
 from relviz.gui import i18n
 from relviz.gui.app import style_application
 from relviz.gui.controls import FieldControl, FieldGroup
@@ -292,7 +292,6 @@ def test_a_badge_that_is_off_is_struck_through(qapp):
     import numpy as np
     from PySide6.QtGui import QImage, QPainter
 
-    from conftest import image_array
     from relviz.gui.overlay import STRIP_HEIGHT, paint_strip
 
     def longest_lit_run(on: bool) -> int:
