@@ -18,7 +18,7 @@ import pytest
 from PySide6.QtCore import QPoint, QRect
 from PySide6.QtWidgets import QAbstractButton, QApplication, QDockWidget, QGroupBox, QComboBox, QLabel, QStyle, QStyleOptionComboBox, QTabBar, QWidget
 
-from conftest import destroy_now
+from gui_helpers import destroy_now
 from relviz.gui.i18n import install_translators
 from relviz.gui.lesson_panel import ElidedComboBox, breakable, shipped_lesson, translated_lesson
 from relviz.lessons import lesson_names

@@ -18,7 +18,7 @@ from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.rays import SKY
 from relviz.questions import NO_BREAK
 
-from conftest import destroy_now
+from gui_helpers import destroy_now
 from test_layout import sized_window, walk_panels  # noqa: F401 (sized_window is a fixture)
 
 

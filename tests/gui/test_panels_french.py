@@ -14,7 +14,7 @@ import pytest
 from PySide6.QtGui import QAction, QTextDocument
 from PySide6.QtWidgets import QAbstractButton, QComboBox, QGroupBox, QLabel, QLineEdit, QTabWidget, QWidget
 
-from conftest import destroy_now, image_array
+from gui_helpers import destroy_now, image_array
 from relviz.gui import i18n
 from relviz.gui.app import style_application
 from relviz.gui.controls import FieldControl, FieldGroup

@@ -17,7 +17,7 @@ from relviz.gui.controls import CHOICE_NAMES, FIELD_DOCS, FIELD_LABELS, ChoiceCo
 from relviz.gui.i18n import TRANSLATIONS, install_translators
 from relviz.scene import FIELDS, Scene
 
-from conftest import LIGHT_SCENE, destroy_now
+from gui_helpers import LIGHT_SCENE, destroy_now
 
 TS_FILE = TRANSLATIONS / "relviz_fr.ts"
 PLACEHOLDER = re.compile(r"\{(\w*)\}")
