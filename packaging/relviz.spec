@@ -15,7 +15,7 @@ from pathlib import Path
 from PyInstaller.utils.hooks import collect_submodules
 
 from relviz import __version__
-from relviz.gui.i18n import lrelease_program
+from relviz.gui.i18n import qt_tool
 
 ROOT = Path(SPECPATH).parent  # noqa: F821 (SPECPATH: set by PyInstaller)
 setuptools_config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]
@@ -32,7 +32,7 @@ compiled = Path(workpath) / "translations"  # noqa: F821 (workpath: set by PyIns
 compiled.mkdir(parents=True, exist_ok=True)
 for ts in sorted((ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts")):
     qm = compiled / ts.with_suffix(".qm").name
-    subprocess.run([lrelease_program(), "-silent", str(ts), "-qm", str(qm)], check=True)
+    subprocess.run([qt_tool("lrelease"), "-silent", str(ts), "-qm", str(qm)], check=True)
     resources.append((str(qm), "relviz/gui/translations"))  # the .ts came with relviz.gui's package data
 
 analysis = Analysis(  # noqa: F821 (the spec's globals)

@@ -45,16 +45,17 @@ def system_language(available: list[str]) -> str:
     return SOURCE_LANGUAGE
 
 
-def lrelease_program() -> str:
-    """PySide6's lrelease (shipped in PySide6-Essentials beside the package), or one on PATH."""
+def qt_tool(name: str) -> str:
+    """PySide6's ``lrelease`` or ``lupdate`` (PySide6-Essentials ships them beside the package), or one
+    on PATH."""
     import PySide6
 
-    bundled = Path(PySide6.__file__).resolve().parent / ("lrelease.exe" if sys.platform == "win32" else "lrelease")
+    bundled = Path(PySide6.__file__).resolve().parent / (f"{name}.exe" if sys.platform == "win32" else name)
     if bundled.is_file():
         return str(bundled)
-    found = shutil.which("pyside6-lrelease") or shutil.which("lrelease")
+    found = shutil.which(f"pyside6-{name}") or shutil.which(name)
     if found is None:
-        raise FileNotFoundError("lrelease (from PySide6-Essentials) is not installed")
+        raise FileNotFoundError(f"{name} (from PySide6-Essentials) is not installed")
     return found
 
 
@@ -72,7 +73,7 @@ def compiled_translation(language: str) -> Path:
     if not target.is_file():
         cache.mkdir(parents=True, exist_ok=True)
         partial = target.with_suffix(f".{os.getpid()}.part")
-        done = subprocess.run([lrelease_program(), "-silent", str(source), "-qm", str(partial)],
+        done = subprocess.run([qt_tool("lrelease"), "-silent", str(source), "-qm", str(partial)],
                               capture_output=True, text=True)
         if done.returncode != 0 or not partial.is_file():
             raise OSError(f"lrelease could not build {source.name}: {(done.stderr or done.stdout).strip()}")
@@ -119,7 +120,7 @@ def update_sources() -> None:
     what is translated and marks what vanished as obsolete)."""
     sources = sorted(str(path) for path in Path(__file__).resolve().parent.glob("*.py"))
     for ts in sorted(TRANSLATIONS.glob("relviz_*.ts")):
-        subprocess.run(["pyside6-lupdate", *sources, "-ts", str(ts)], check=True)
+        subprocess.run([qt_tool("lupdate"), *sources, "-ts", str(ts)], check=True)
 
 
 if __name__ == "__main__":

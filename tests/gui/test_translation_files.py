@@ -23,8 +23,7 @@ def gathered(ts: Path, tmp_path: Path) -> ElementTree.Element:
     """The .ts as lupdate leaves it after reading relviz/gui/*.py now (new strings come in unfinished)."""
     copy = tmp_path / ts.name
     shutil.copy(ts, copy)
-    lupdate = Path(i18n.lrelease_program()).with_name(Path(i18n.lrelease_program()).name.replace("lrelease", "lupdate"))
-    subprocess.run([str(lupdate), "-silent", *sorted(map(str, GUI.glob("*.py"))), "-ts", str(copy)], check=True)
+    subprocess.run([i18n.qt_tool("lupdate"), "-silent", *sorted(map(str, GUI.glob("*.py"))), "-ts", str(copy)], check=True)
     return ElementTree.parse(copy).getroot()
 
 

@@ -258,32 +258,32 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>EffectInText</name>
     <message>
-        <location filename="../overlay.py" line="39"/>
+        <location filename="../overlay.py" line="40"/>
         <source>aberration</source>
         <translation>aberration</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="40"/>
+        <location filename="../overlay.py" line="41"/>
         <source>Doppler shift</source>
         <translation>décalage Doppler</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="41"/>
+        <location filename="../overlay.py" line="42"/>
         <source>intensity</source>
         <translation>intensité</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="42"/>
+        <location filename="../overlay.py" line="43"/>
         <source>light bending</source>
         <translation>déviation de la lumière</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="43"/>
+        <location filename="../overlay.py" line="44"/>
         <source>gravitational shift</source>
         <translation>décalage gravitationnel</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="44"/>
+        <location filename="../overlay.py" line="45"/>
         <source>amplification</source>
         <translation>amplification</translation>
     </message>
@@ -726,7 +726,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>KeysHelp</name>
     <message>
-        <location filename="../window.py" line="180"/>
+        <location filename="../window.py" line="181"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
@@ -874,27 +874,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Prédisez d&apos;abord&#xa0;: répondez à la question ci-dessous. La vue de l&apos;étape et son texte suivront votre réponse.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="446"/>
+        <location filename="../lesson_panel.py" line="445"/>
         <source>No teacher note for this step.</source>
         <translation>Pas de note pour l&apos;enseignant à cette étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="522"/>
+        <location filename="../lesson_panel.py" line="521"/>
         <source>Questions ({count})</source>
         <translation>Questions ({count})</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="545"/>
+        <location filename="../lesson_panel.py" line="544"/>
         <source>Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} questions, {found} of {tasks} tasks.</source>
         <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="567"/>
+        <location filename="../lesson_panel.py" line="566"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="568"/>
+        <location filename="../lesson_panel.py" line="567"/>
         <source>Play ({seconds} s)</source>
         <translation>Lecture ({seconds}&#xa0;s)</translation>
     </message>
@@ -902,309 +902,309 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="72"/>
+        <location filename="../window.py" line="73"/>
         <source>Play / pause the step&apos;s animation (proper time where it has none)</source>
         <translation>Lecture / pause de l&apos;animation de l&apos;étape (le temps propre si elle n&apos;en a pas)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="74"/>
+        <location filename="../window.py" line="75"/>
         <source>{effect} on / off</source>
         <translation>{effect}&#xa0;: activer / désactiver</translation>
     </message>
     <message>
-        <location filename="../window.py" line="76"/>
+        <location filename="../window.py" line="77"/>
         <source>All effects off</source>
         <translation>Désactiver tous les effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="77"/>
+        <location filename="../window.py" line="78"/>
         <source>Next effect</source>
         <translation>Effet suivant</translation>
     </message>
     <message>
-        <location filename="../window.py" line="78"/>
+        <location filename="../window.py" line="79"/>
         <source>Divide the view: without / with the effect switched on last</source>
         <translation>Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
     </message>
     <message>
-        <location filename="../window.py" line="80"/>
+        <location filename="../window.py" line="81"/>
         <source>Labels: names at each image, silhouette, Einstein ring, angle scale</source>
         <translation>Étiquettes&#xa0;: noms sur chaque image, silhouette, anneau d&apos;Einstein, échelle des angles</translation>
     </message>
     <message>
-        <location filename="../window.py" line="82"/>
+        <location filename="../window.py" line="83"/>
         <source>Larger caption and panel text</source>
         <translation>Légende et texte des panneaux plus grands</translation>
     </message>
     <message>
-        <location filename="../window.py" line="83"/>
+        <location filename="../window.py" line="84"/>
         <source>Smaller caption and panel text</source>
         <translation>Légende et texte des panneaux plus petits</translation>
     </message>
     <message>
-        <location filename="../window.py" line="84"/>
+        <location filename="../window.py" line="85"/>
         <source>Restart the step</source>
         <translation>Recommencer l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../window.py" line="85"/>
+        <location filename="../window.py" line="86"/>
         <source>Next step</source>
         <translation>Étape suivante</translation>
     </message>
     <message>
-        <location filename="../window.py" line="86"/>
+        <location filename="../window.py" line="87"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../window.py" line="87"/>
+        <location filename="../window.py" line="88"/>
         <source>Caption and effect strip on / off</source>
         <translation>Afficher / masquer la légende et le bandeau des effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="88"/>
+        <location filename="../window.py" line="89"/>
         <source>Blank screen</source>
         <translation>Écran noir</translation>
     </message>
     <message>
-        <location filename="../window.py" line="89"/>
+        <location filename="../window.py" line="90"/>
         <source>Leave the presentation</source>
         <translation>Quitter la présentation</translation>
     </message>
     <message>
-        <location filename="../window.py" line="91"/>
+        <location filename="../window.py" line="92"/>
         <source>Play / pause proper time (while presenting: the next step)</source>
         <translation>Lecture / pause du temps propre (en présentation&#xa0;: l&apos;étape suivante)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="93"/>
+        <location filename="../window.py" line="94"/>
         <source>Hide / show the panels</source>
         <translation>Masquer / afficher les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="94"/>
+        <location filename="../window.py" line="95"/>
         <source>Present</source>
         <translation>Présenter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="95"/>
+        <location filename="../window.py" line="96"/>
         <source>Presenter&apos;s notes: the step&apos;s full text in a window</source>
         <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="120"/>
+        <location filename="../window.py" line="121"/>
         <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
         <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="122"/>
+        <location filename="../window.py" line="123"/>
         <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
         <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
     </message>
     <message>
-        <location filename="../window.py" line="354"/>
+        <location filename="../window.py" line="357"/>
         <source>Move the mouse over the view to read where its light comes from.</source>
         <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="371"/>
+        <location filename="../window.py" line="374"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="372"/>
+        <location filename="../window.py" line="375"/>
         <source>Effects</source>
         <translation>Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="373"/>
+        <location filename="../window.py" line="376"/>
         <source>Observer</source>
         <translation>Observateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="374"/>
+        <location filename="../window.py" line="377"/>
         <source>Plots</source>
         <translation>Tracés</translation>
     </message>
     <message>
-        <location filename="../window.py" line="413"/>
+        <location filename="../window.py" line="416"/>
         <source>Choose a lesson above, or open a scene from the File menu.</source>
         <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="641"/>
+        <location filename="../window.py" line="644"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../window.py" line="643"/>
+        <location filename="../window.py" line="646"/>
         <source>&amp;Open scene (TOML or PNG)...</source>
         <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="644"/>
+        <location filename="../window.py" line="647"/>
         <source>&amp;Save scene...</source>
         <translation>&amp;Enregistrer la scène…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="645"/>
+        <location filename="../window.py" line="648"/>
         <source>&amp;Export view (PNG)...</source>
         <translation>E&amp;xporter la vue (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="646"/>
+        <location filename="../window.py" line="649"/>
         <source>Export effect &amp;panel (PNG)...</source>
         <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="652"/>
+        <location filename="../window.py" line="655"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="655"/>
+        <location filename="../window.py" line="658"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../window.py" line="660"/>
+        <location filename="../window.py" line="663"/>
         <source>Play / pause proper time</source>
         <translation>Lecture / pause du temps propre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="666"/>
+        <location filename="../window.py" line="669"/>
         <source>&amp;Panels</source>
         <translation>&amp;Panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="670"/>
+        <location filename="../window.py" line="673"/>
         <source>Hide / show all panels</source>
         <translation>Masquer / afficher tous les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="676"/>
+        <location filename="../window.py" line="679"/>
         <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
         <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="681"/>
+        <location filename="../window.py" line="684"/>
         <source>&amp;Present (view full screen, caption)</source>
         <translation>P&amp;résenter (vue en plein écran, légende)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="694"/>
+        <location filename="../window.py" line="697"/>
         <source>E&amp;ffects</source>
         <translation>&amp;Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="706"/>
+        <location filename="../window.py" line="709"/>
         <source>&amp;Help</source>
         <translation>A&amp;ide</translation>
     </message>
     <message>
-        <location filename="../window.py" line="708"/>
+        <location filename="../window.py" line="711"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
     <message>
-        <location filename="../window.py" line="709"/>
-        <location filename="../window.py" line="710"/>
+        <location filename="../window.py" line="712"/>
+        <location filename="../window.py" line="713"/>
         <source>About relviz</source>
         <translation>À propos de relviz</translation>
     </message>
     <message>
-        <location filename="../window.py" line="714"/>
+        <location filename="../window.py" line="717"/>
         <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
         <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
     </message>
     <message>
-        <location filename="../window.py" line="729"/>
+        <location filename="../window.py" line="732"/>
         <source>{path}: cannot open: {error}</source>
         <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="731"/>
+        <location filename="../window.py" line="734"/>
         <source>This scene comes from {file}. Choose a lesson above to start one.</source>
         <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="733"/>
+        <location filename="../window.py" line="736"/>
         <source>Opened {path}</source>
         <translation>Scène ouverte&#xa0;: {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="738"/>
+        <location filename="../window.py" line="741"/>
         <source>Saved the scene to {path}</source>
         <translation>Scène enregistrée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="744"/>
+        <location filename="../window.py" line="747"/>
         <source>Exported the view to {path}</source>
         <translation>Vue exportée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="758"/>
+        <location filename="../window.py" line="761"/>
         <source>Exported the effect panel to {path}</source>
         <translation>Panneau d&apos;effets exporté dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="761"/>
+        <location filename="../window.py" line="764"/>
         <source>Open scene</source>
         <translation>Ouvrir une scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="762"/>
+        <location filename="../window.py" line="765"/>
         <source>Scenes (*.toml *.png);;All files (*)</source>
         <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="767"/>
+        <location filename="../window.py" line="770"/>
         <source>Save scene</source>
         <translation>Enregistrer la scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="767"/>
+        <location filename="../window.py" line="770"/>
         <source>Scenes (*.toml)</source>
         <translation>Scènes (*.toml)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="772"/>
+        <location filename="../window.py" line="775"/>
         <source>Export view</source>
         <translation>Exporter la vue</translation>
     </message>
     <message>
-        <location filename="../window.py" line="772"/>
-        <location filename="../window.py" line="781"/>
+        <location filename="../window.py" line="775"/>
+        <location filename="../window.py" line="784"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="780"/>
+        <location filename="../window.py" line="783"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="790"/>
+        <location filename="../window.py" line="793"/>
         <source>Could not write {path}: {error}</source>
         <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="818"/>
+        <location filename="../window.py" line="821"/>
         <source>full quality</source>
         <translation>pleine qualité</translation>
     </message>
     <message>
-        <location filename="../window.py" line="818"/>
+        <location filename="../window.py" line="821"/>
         <source>preview at {percent}% resolution</source>
         <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
     </message>
     <message>
-        <location filename="../window.py" line="820"/>
+        <location filename="../window.py" line="823"/>
         <source>{width}×{height}  {quality}  {milliseconds} ms</source>
         <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
     </message>
     <message>
-        <location filename="../window.py" line="822"/>
+        <location filename="../window.py" line="825"/>
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
     </message>
@@ -1281,27 +1281,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Overlay</name>
     <message>
-        <location filename="../overlay.py" line="65"/>
+        <location filename="../overlay.py" line="66"/>
         <source>{name}, {angle} from the hole</source>
         <translation>{name}, à {angle} du trou</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="79"/>
+        <location filename="../overlay.py" line="80"/>
         <source>also on: {effects}</source>
         <translation>activés aussi&#xa0;: {effects}</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="80"/>
+        <location filename="../overlay.py" line="81"/>
         <source>no other effect on</source>
         <translation>aucun autre effet activé</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="81"/>
+        <location filename="../overlay.py" line="82"/>
         <source>without {effect}</source>
         <translation>sans {effect}</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="82"/>
+        <location filename="../overlay.py" line="83"/>
         <source>with {effect}</source>
         <translation>avec {effect}</translation>
     </message>
@@ -1309,27 +1309,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PanelExportDialog</name>
     <message>
-        <location filename="../window.py" line="155"/>
+        <location filename="../window.py" line="156"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="162"/>
+        <location filename="../window.py" line="163"/>
         <source>The view with the effects added one at a time, in teaching order.</source>
         <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="165"/>
+        <location filename="../window.py" line="166"/>
         <source>width of each view (px)</source>
         <translation>largeur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="166"/>
+        <location filename="../window.py" line="167"/>
         <source>height of each view (px)</source>
         <translation>hauteur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="167"/>
+        <location filename="../window.py" line="168"/>
         <source>columns</source>
         <translation>colonnes</translation>
     </message>
@@ -1363,12 +1363,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PresenterNotes</name>
     <message>
-        <location filename="../window.py" line="215"/>
+        <location filename="../window.py" line="216"/>
         <source>Presenter&apos;s notes</source>
         <translation>Notes du présentateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="234"/>
+        <location filename="../window.py" line="235"/>
         <source>Teacher: {note}</source>
         <translation>Pour l&apos;enseignant&#xa0;: {note}</translation>
     </message>
@@ -1492,37 +1492,37 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>SkyName</name>
     <message>
-        <location filename="../overlay.py" line="32"/>
+        <location filename="../overlay.py" line="33"/>
         <source>LMC</source>
         <translation>GNM</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="32"/>
+        <location filename="../overlay.py" line="33"/>
         <source>SMC</source>
         <translation>PNM</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="33"/>
+        <location filename="../overlay.py" line="34"/>
         <source>Galactic centre</source>
         <translation>centre galactique</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="33"/>
+        <location filename="../overlay.py" line="34"/>
         <source>north pole</source>
         <translation>pôle nord</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="34"/>
+        <location filename="../overlay.py" line="35"/>
         <source>south pole</source>
         <translation>pôle sud</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="34"/>
+        <location filename="../overlay.py" line="35"/>
         <source>silhouette</source>
         <translation>silhouette</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="35"/>
+        <location filename="../overlay.py" line="36"/>
         <source>Einstein ring</source>
         <translation>anneau d&apos;Einstein</translation>
     </message>
