@@ -28,7 +28,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from relviz.gui.i18n import translate
+from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.scene import FIELDS, FieldSpec, SceneError
 
@@ -175,14 +175,15 @@ def field_tooltip(spec: FieldSpec) -> str:
 
 def typed_number(text: str) -> str:
     """A number as typed in the window's language, as the scene reads it: "12,5" in French is 12.5
-    (the fields show the scene's own digits, with a point, as a scene file writes them)."""
+    (a point is read too: a value pasted from a scene file)."""
     point = QLocale().decimalPoint()
     return text.replace(point, ".") if point != "." else text
 
 
 def format_value(value: Any) -> str:
-    """A number as the text fields show it: short, and exact where it is short."""
-    return f"{value:.6g}" if isinstance(value, float) else str(value)
+    """A number as the text fields show it: short, exact where it is short, with the window's
+    decimal sign ("12,5" in French)."""
+    return number(value, ".6g") if isinstance(value, float) else str(value)
 
 
 class FieldControl(QWidget):

@@ -223,7 +223,8 @@ def test_every_field_editor_is_reached_by_tab_with_a_name_and_a_description(spea
 
 @pytest.mark.parametrize("language", ["en", "fr"])
 def test_a_number_typed_with_the_languages_decimal_sign_is_taken(speak, scene_model, language):
-    """French: "12,5" in the r field puts the observer at r = 12.5; English reads "12,5" as no number."""
+    """French: "12,5" in the r field puts the observer at r = 12.5 and the field shows "12,5" back (a
+    point, as pasted from a scene file, is read too); English reads "12,5" as no number."""
     from relviz.gui.controls import NumberControl
 
     speak(language)
@@ -232,6 +233,11 @@ def test_a_number_typed_with_the_languages_decimal_sign_is_taken(speak, scene_mo
     control.line_edit.editingFinished.emit()
     if language == "fr":
         assert scene_model.scene.observer.r == 12.5 and control.error_label.isHidden()
+        scene_model.set("observer.r", 7.25)
+        assert control.line_edit.text() == "7,25"
+        control.line_edit.setText("6.5")
+        control.line_edit.editingFinished.emit()
+        assert scene_model.scene.observer.r == 6.5 and control.line_edit.text() == "6,5"
     else:
         assert scene_model.scene.observer.r == 10.0 and not control.error_label.isHidden()
     control.deleteLater()
