@@ -108,11 +108,15 @@ def install_translators(app: QCoreApplication, language: str) -> str:
     return ""
 
 
-def number(value: float, spec: str) -> str:
-    """``format(value, spec)`` with the decimal sign of the window's language (19.3 → "19,3" in French)."""
-    text = format(value, spec)
+def with_decimal_sign(text: str) -> str:
+    """Numbers written with a point, in the window's decimal sign ("19.3" → "19,3" in French)."""
     point = QLocale().decimalPoint()
     return text.replace(".", point) if point != "." else text
+
+
+def number(value: float, spec: str) -> str:
+    """``format(value, spec)`` with the decimal sign of the window's language (19.3 → "19,3" in French)."""
+    return with_decimal_sign(format(value, spec))
 
 
 def update_sources() -> None:

@@ -101,10 +101,15 @@ def _font(points: float, bold: bool = False) -> QFont:
     return font
 
 
+def _box_size(text: str, font: QFont) -> QSizeF:
+    """The size of _boxed_text's box: the text with 4 px each side and 2 px above and below."""
+    metrics = QFontMetricsF(font)
+    return QSizeF(metrics.horizontalAdvance(text) + 8, metrics.height() + 4)
+
+
 def _boxed_text(painter: QPainter, x: float, y: float, text: str, font: QFont, colour: str) -> QRectF:
     """Text with its top-left at (x, y) on a dark box (readable over any sky); the box."""
-    metrics = QFontMetricsF(font)
-    box = QRectF(x, y, metrics.horizontalAdvance(text) + 8, metrics.height() + 4)
+    box = QRectF(QPointF(x, y), _box_size(text, font))
     painter.setPen(Qt.PenStyle.NoPen)
     painter.setBrush(QColor(0, 0, 0, 160))
     painter.drawRoundedRect(box, 3, 3)
@@ -151,8 +156,7 @@ def curve_name_box(curve: Curve, ratio: float, dx: float, width: float,
     where = curve.points[np.isfinite(curve.points).all(axis=1)]
     if not len(where):
         return None
-    metrics = QFontMetricsF(_font(CURVE_NAME_POINTS))
-    size = QSizeF(metrics.horizontalAdvance(curve_text(curve)) + 8, metrics.height() + 4)  # as _boxed_text
+    size = _box_size(curve_text(curve), _font(CURVE_NAME_POINTS))
     preference = where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1]
     boxes = (QRectF(QPointF(min(x / ratio + dx + 4, dx + width / ratio - size.width()), y / ratio + 4), size)
              for x, y in where[np.argsort(-preference, kind="stable")])
@@ -185,7 +189,6 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         if box is not None:
             _boxed_text(painter, box.x(), box.y(), curve_text(curve), small, colour)
     name_font = _font(10, bold=True)
-    metrics = QFontMetricsF(name_font)
     taken: list[QRectF] = list(avoid)  # no name under the strip or the caption: the circle stays
     for image in sorted(labels.images, key=lambda label: label.order):  # the direct images named first
         x, y = image.x / ratio + dx, image.y / ratio
@@ -193,8 +196,7 @@ def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float,
         painter.setBrush(Qt.BrushStyle.NoBrush)
         painter.drawEllipse(QPointF(x, y), LABEL_RADIUS, LABEL_RADIUS)
         text = image_text(image)
-        where = QRectF(x + LABEL_RADIUS + 2, y - LABEL_RADIUS - 8, metrics.horizontalAdvance(text) + 8,
-                       metrics.height() + 4)
+        where = QRectF(QPointF(x + LABEL_RADIUS + 2, y - LABEL_RADIUS - 8), _box_size(text, name_font))
         if not any(where.intersects(box) for box in taken):  # a crowded image keeps its circle only
             taken.append(_boxed_text(painter, where.x(), where.y(), text, name_font, LABEL_COLOUR))
 

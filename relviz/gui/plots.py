@@ -9,11 +9,11 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QLocale, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
 from PySide6.QtGui import QBrush, QColor, QPen
 from PySide6.QtWidgets import QGraphicsEllipseItem, QTabWidget
 
-from relviz.gui.i18n import number, translate
+from relviz.gui.i18n import number, translate, with_decimal_sign
 from relviz.gui.model import SceneModel
 from relviz.gui.player import tau_span
 from relviz.gui.readout import RayReadout
@@ -46,11 +46,10 @@ def orbit_track(scene: Scene) -> dict[str, np.ndarray] | None:
 
 
 class LocaleAxis(pg.AxisItem):
-    """An axis whose tick labels have the window's decimal sign (0,8 in French), as relviz.gui.i18n.number."""
+    """An axis whose tick labels have the window's decimal sign (0,8 in French)."""
 
     def tickStrings(self, values, scale, spacing):
-        point = QLocale().decimalPoint()
-        return [text.replace(".", point) for text in super().tickStrings(values, scale, spacing)]
+        return [with_decimal_sign(text) for text in super().tickStrings(values, scale, spacing)]
 
 
 def locale_axes() -> dict[str, LocaleAxis]:

@@ -54,6 +54,7 @@ LOOK_SHORTCUTS = (("H", QT_TRANSLATE_NOOP("Viewport", "Look at the hole"), "hole
                   ("B", QT_TRANSLATE_NOOP("Viewport", "Look backward"), "backward"),
                   ("A", QT_TRANSLATE_NOOP("Viewport", "Look away from the hole"), "away"))
 SIDE_LOOKS = ("right", "left")
+LOOK_SIDEWAYS = ("S", QT_TRANSLATE_NOOP("Viewport", "Look sideways (again: the other side)"))  # (key, words)
 
 
 def preview_scene(scene: Scene) -> Scene:
@@ -252,8 +253,7 @@ class Viewport(QWidget):
         self.look_actions: list[QAction] = []
         for key, text, look in LOOK_SHORTCUTS:
             self._add_look_action(key, text, lambda look=look: self.look(look))
-        self._add_look_action("S", QT_TRANSLATE_NOOP("Viewport", "Look sideways (again: the other side)"),
-                              self.look_sideways)
+        self._add_look_action(*LOOK_SIDEWAYS, self.look_sideways)
         model.changed.connect(self._on_scene_changed)
         self._describe()
 

@@ -48,7 +48,7 @@ from relviz.gui.observer_panel import CameraPanel, ObserverPanel
 from relviz.gui.player import Player
 from relviz.gui.plots import PlotsPanel
 from relviz.gui.readout import RayReadout
-from relviz.gui.viewport import LOOK_SHORTCUTS, Frame, Viewport
+from relviz.gui.viewport import LOOK_SHORTCUTS, LOOK_SIDEWAYS, Frame, Viewport
 from relviz.labels import view_labels
 from relviz.render.panel import DEFAULT_COLUMNS, compared_effect, effect_panel
 from relviz.render.png import read_png_scene, write_png
@@ -95,7 +95,6 @@ WINDOW_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Play / pause proper time (while
                (QT_TRANSLATE_NOOP("MainWindow", "Present"), ("F5",)),
                (QT_TRANSLATE_NOOP("MainWindow", "Presenter's notes: the step's full text in a window"),
                 ("Ctrl+N",)))  # for Help
-LOOK_SIDEWAYS = "Look sideways (again: the other side)"  # the viewport's S action (its context: Viewport)
 
 
 def key_words(text: str, argument=None) -> str:
@@ -116,8 +115,7 @@ def keys_help() -> str:
         return "".join(f"<tr><td><b>{' / '.join(escape(key_name(key)) for key in keys)}</b></td>"
                        f"<td>{escape(text)}</td></tr>" for text, keys in entries)
 
-    looks = [(translate("Viewport", text), (key,)) for key, text, _look in LOOK_SHORTCUTS]
-    looks.append((translate("Viewport", LOOK_SIDEWAYS), ("S",)))
+    looks = [(translate("Viewport", text), (key,)) for key, text in (*(s[:2] for s in LOOK_SHORTCUTS), LOOK_SIDEWAYS)]
     mouse = translate("MainWindow", "<b>Mouse</b>: drag the view to look around; the wheel zooms (field of view). "
                                     "The line under the view tells where the ray under the cursor comes from.")
     presenting = translate("MainWindow", "<b>Presenting</b> (F5); the keys above still work, but B:")

@@ -152,42 +152,42 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>angle de visée ψ (°), 180 = le trou</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="68"/>
+        <location filename="../plots.py" line="67"/>
         <source>Flat spacetime: φ∞ = ψ</source>
         <translation>Espace-temps plat&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="70"/>
+        <location filename="../plots.py" line="69"/>
         <source>Light bending off: φ∞ = ψ</source>
         <translation>Déviation de la lumière désactivée&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="71"/>
+        <location filename="../plots.py" line="70"/>
         <source>Deflection at r = {r} M</source>
         <translation>Déviation à r = {r} M</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="84"/>
+        <location filename="../plots.py" line="83"/>
         <source>sky azimuth φ∞ (°)</source>
         <translation>azimut sur le ciel φ∞ (°)</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="89"/>
+        <location filename="../plots.py" line="88"/>
         <source>straight rays: φ∞ = ψ</source>
         <translation>rayons rectilignes&#xa0;: φ∞ = ψ</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="90"/>
+        <location filename="../plots.py" line="89"/>
         <source>from our sky</source>
         <translation>depuis notre ciel</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="91"/>
+        <location filename="../plots.py" line="90"/>
         <source>from the other universe</source>
         <translation>depuis l&apos;autre univers</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="106"/>
+        <location filename="../plots.py" line="105"/>
         <source>look angle ψ (°)</source>
         <translation>angle de visée ψ (°)</translation>
     </message>
@@ -726,7 +726,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>KeysHelp</name>
     <message>
-        <location filename="../window.py" line="181"/>
+        <location filename="../window.py" line="179"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
@@ -992,219 +992,219 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="121"/>
+        <location filename="../window.py" line="119"/>
         <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
         <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="123"/>
+        <location filename="../window.py" line="121"/>
         <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
         <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
     </message>
     <message>
-        <location filename="../window.py" line="357"/>
+        <location filename="../window.py" line="355"/>
         <source>Move the mouse over the view to read where its light comes from.</source>
         <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="374"/>
+        <location filename="../window.py" line="372"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="375"/>
+        <location filename="../window.py" line="373"/>
         <source>Effects</source>
         <translation>Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="376"/>
+        <location filename="../window.py" line="374"/>
         <source>Observer</source>
         <translation>Observateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="377"/>
+        <location filename="../window.py" line="375"/>
         <source>Plots</source>
         <translation>Tracés</translation>
     </message>
     <message>
-        <location filename="../window.py" line="416"/>
+        <location filename="../window.py" line="414"/>
         <source>Choose a lesson above, or open a scene from the File menu.</source>
         <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="644"/>
+        <location filename="../window.py" line="642"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../window.py" line="646"/>
+        <location filename="../window.py" line="644"/>
         <source>&amp;Open scene (TOML or PNG)...</source>
         <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="647"/>
+        <location filename="../window.py" line="645"/>
         <source>&amp;Save scene...</source>
         <translation>&amp;Enregistrer la scène…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="648"/>
+        <location filename="../window.py" line="646"/>
         <source>&amp;Export view (PNG)...</source>
         <translation>E&amp;xporter la vue (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="649"/>
+        <location filename="../window.py" line="647"/>
         <source>Export effect &amp;panel (PNG)...</source>
         <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="655"/>
+        <location filename="../window.py" line="653"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="658"/>
+        <location filename="../window.py" line="656"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../window.py" line="663"/>
+        <location filename="../window.py" line="661"/>
         <source>Play / pause proper time</source>
         <translation>Lecture / pause du temps propre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="669"/>
+        <location filename="../window.py" line="667"/>
         <source>&amp;Panels</source>
         <translation>&amp;Panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="673"/>
+        <location filename="../window.py" line="671"/>
         <source>Hide / show all panels</source>
         <translation>Masquer / afficher tous les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="679"/>
+        <location filename="../window.py" line="677"/>
         <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
         <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="684"/>
+        <location filename="../window.py" line="682"/>
         <source>&amp;Present (view full screen, caption)</source>
         <translation>P&amp;résenter (vue en plein écran, légende)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="697"/>
+        <location filename="../window.py" line="695"/>
         <source>E&amp;ffects</source>
         <translation>&amp;Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="709"/>
+        <location filename="../window.py" line="707"/>
         <source>&amp;Help</source>
         <translation>A&amp;ide</translation>
     </message>
     <message>
-        <location filename="../window.py" line="711"/>
+        <location filename="../window.py" line="709"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
     <message>
-        <location filename="../window.py" line="712"/>
-        <location filename="../window.py" line="713"/>
+        <location filename="../window.py" line="710"/>
+        <location filename="../window.py" line="711"/>
         <source>About relviz</source>
         <translation>À propos de relviz</translation>
     </message>
     <message>
-        <location filename="../window.py" line="717"/>
+        <location filename="../window.py" line="715"/>
         <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
         <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
     </message>
     <message>
-        <location filename="../window.py" line="732"/>
+        <location filename="../window.py" line="730"/>
         <source>{path}: cannot open: {error}</source>
         <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="734"/>
+        <location filename="../window.py" line="732"/>
         <source>This scene comes from {file}. Choose a lesson above to start one.</source>
         <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="736"/>
+        <location filename="../window.py" line="734"/>
         <source>Opened {path}</source>
         <translation>Scène ouverte&#xa0;: {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="741"/>
+        <location filename="../window.py" line="739"/>
         <source>Saved the scene to {path}</source>
         <translation>Scène enregistrée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="747"/>
+        <location filename="../window.py" line="745"/>
         <source>Exported the view to {path}</source>
         <translation>Vue exportée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="761"/>
+        <location filename="../window.py" line="759"/>
         <source>Exported the effect panel to {path}</source>
         <translation>Panneau d&apos;effets exporté dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="764"/>
+        <location filename="../window.py" line="762"/>
         <source>Open scene</source>
         <translation>Ouvrir une scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="765"/>
+        <location filename="../window.py" line="763"/>
         <source>Scenes (*.toml *.png);;All files (*)</source>
         <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="770"/>
+        <location filename="../window.py" line="768"/>
         <source>Save scene</source>
         <translation>Enregistrer la scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="770"/>
+        <location filename="../window.py" line="768"/>
         <source>Scenes (*.toml)</source>
         <translation>Scènes (*.toml)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="775"/>
+        <location filename="../window.py" line="773"/>
         <source>Export view</source>
         <translation>Exporter la vue</translation>
     </message>
     <message>
-        <location filename="../window.py" line="775"/>
-        <location filename="../window.py" line="784"/>
+        <location filename="../window.py" line="773"/>
+        <location filename="../window.py" line="782"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="783"/>
+        <location filename="../window.py" line="781"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="793"/>
+        <location filename="../window.py" line="791"/>
         <source>Could not write {path}: {error}</source>
         <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="821"/>
+        <location filename="../window.py" line="819"/>
         <source>full quality</source>
         <translation>pleine qualité</translation>
     </message>
     <message>
-        <location filename="../window.py" line="821"/>
+        <location filename="../window.py" line="819"/>
         <source>preview at {percent}% resolution</source>
         <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
     </message>
     <message>
-        <location filename="../window.py" line="823"/>
+        <location filename="../window.py" line="821"/>
         <source>{width}×{height}  {quality}  {milliseconds} ms</source>
         <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
     </message>
     <message>
-        <location filename="../window.py" line="825"/>
+        <location filename="../window.py" line="823"/>
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
     </message>
@@ -1268,12 +1268,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>OrbitPlot</name>
     <message>
-        <location filename="../plots.py" line="228"/>
+        <location filename="../plots.py" line="227"/>
         <source>Flat spacetime: no hole to orbit</source>
         <translation>Espace-temps plat&#xa0;: pas de trou autour duquel orbiter</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="229"/>
+        <location filename="../plots.py" line="228"/>
         <source>Orbit seen from above (region {region} now)</source>
         <translation>Orbite vue de dessus (région {region} à présent)</translation>
     </message>
@@ -1309,27 +1309,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PanelExportDialog</name>
     <message>
-        <location filename="../window.py" line="156"/>
+        <location filename="../window.py" line="154"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="163"/>
+        <location filename="../window.py" line="161"/>
         <source>The view with the effects added one at a time, in teaching order.</source>
         <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="166"/>
+        <location filename="../window.py" line="164"/>
         <source>width of each view (px)</source>
         <translation>largeur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="167"/>
+        <location filename="../window.py" line="165"/>
         <source>height of each view (px)</source>
         <translation>hauteur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="168"/>
+        <location filename="../window.py" line="166"/>
         <source>columns</source>
         <translation>colonnes</translation>
     </message>
@@ -1337,17 +1337,17 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PlotsPanel</name>
     <message>
-        <location filename="../plots.py" line="253"/>
+        <location filename="../plots.py" line="252"/>
         <source>Deflection φ∞(ψ)</source>
         <translation>Déviation φ∞(ψ)</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="254"/>
+        <location filename="../plots.py" line="253"/>
         <source>Potential</source>
         <translation>Potentiel</translation>
     </message>
     <message>
-        <location filename="../plots.py" line="255"/>
+        <location filename="../plots.py" line="254"/>
         <source>Orbit</source>
         <translation>Orbite</translation>
     </message>
@@ -1355,7 +1355,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PotentialPlot</name>
     <message>
-        <location filename="../plots.py" line="188"/>
+        <location filename="../plots.py" line="187"/>
         <source>Effective potential, L = {L} M, E² = {energy_squared}</source>
         <translation>Potentiel effectif, L = {L} M, E² = {energy_squared}</translation>
     </message>
@@ -1363,12 +1363,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PresenterNotes</name>
     <message>
-        <location filename="../window.py" line="216"/>
+        <location filename="../window.py" line="214"/>
         <source>Presenter&apos;s notes</source>
         <translation>Notes du présentateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="235"/>
+        <location filename="../window.py" line="233"/>
         <source>Teacher: {note}</source>
         <translation>Pour l&apos;enseignant&#xa0;: {note}</translation>
     </message>
@@ -1679,27 +1679,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Regarder à l&apos;opposé du trou</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="74"/>
+        <location filename="../viewport.py" line="75"/>
         <source>Every effect is off.</source>
         <translation>Tous les effets sont désactivés.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="76"/>
+        <location filename="../viewport.py" line="77"/>
         <source>Every effect is on.</source>
         <translation>Tous les effets sont activés.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="77"/>
+        <location filename="../viewport.py" line="78"/>
         <source>Effects on: {on}; off: {off}.</source>
         <translation>Effets activés&#xa0;: {on}&#xa0;; désactivés&#xa0;: {off}.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="229"/>
+        <location filename="../viewport.py" line="230"/>
         <source>View of the sky</source>
         <translation>Vue du ciel</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="255"/>
+        <location filename="../viewport.py" line="57"/>
         <source>Look sideways (again: the other side)</source>
         <translation>Regarder de côté (encore&#xa0;: l&apos;autre côté)</translation>
     </message>
