@@ -14,7 +14,7 @@ permutation of columns, no resampling. The check measures the centroids of compa
 Each pixel's temperature is the nearest-locus temperature (relviz.colour.temperature_from_rgb, the
 exact inverse of the colour table's interpolation) of its linear-sRGB chromaticity averaged over a
 Gaussian of MILKY_WAY_CHROMA_BLUR_PX (8-bit noise in dark pixels would otherwise scatter T over
-decades), limited to MILKY_WAY_TEMPERATURE_RANGE (relviz.catalog); the loader gives each pixel the
+decades), limited to MILKY_WAY_TEMPERATURE_RANGE (relviz.sky.catalog); the loader gives each pixel the
 bolometric flux that keeps its luminance.
 
 Rebuild:  python data/build_milkyway.py              (runs `apt-get download stellarium-data`;
@@ -37,7 +37,7 @@ from PIL import Image
 from scipy import ndimage
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from relviz.catalog import (  # noqa: E402
+from relviz.sky.catalog import (  # noqa: E402
     MILKY_WAY_CHROMA_BLUR_PX,
     MILKY_WAY_FILE,
     MILKY_WAY_TEMPERATURE_FILE,

@@ -3,7 +3,7 @@
 d3-celestial is Copyright (c) 2015, Olaf Frohn, BSD 3-clause licence (data/LICENSE.d3-celestial).
 Each GeoJSON feature holds the Hipparcos number (id), V magnitude (mag), B−V (bv, "" if unknown)
 and [RA, Dec] in degrees (RA in −180…180). Written: J2000 unit vectors (float32), V, B−V,
-T_eff and m_bol from relviz.catalog's published formulas, sorted by V (then HIP).
+T_eff and m_bol from relviz.sky.catalog's published formulas, sorted by V (then HIP).
 
 Rebuild:  python data/build_stars.py                 (runs `npm pack d3-celestial@0.7.35`)
           python data/build_stars.py --json PATH     (an already unpacked stars.14.json)
@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from relviz.catalog import (DEFAULT_BV, STAR_FILE_VERSION, bolometric_correction_v,  # noqa: E402
+from relviz.sky.catalog import (DEFAULT_BV, STAR_FILE_VERSION, bolometric_correction_v,  # noqa: E402
                             effective_temperature_from_bv)
 
 PACKAGE = "d3-celestial@0.7.35"

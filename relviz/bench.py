@@ -260,7 +260,7 @@ def movie_benchmark(lesson_name: str = MOVIE_LESSON, size: tuple[int, int] = MOV
     import tempfile
     from pathlib import Path
 
-    from relviz.lessons import load_lesson
+    from relviz.teaching.lessons import load_lesson
     from relviz.movie import DEFAULT_FPS, HOLD_SECONDS, export_lesson, step_schedule
 
     lesson = load_lesson(lesson_name)

@@ -55,7 +55,7 @@ def load_scene(args):
         _check_readable_file(args.scene)
         scene = Scene.from_toml(args.scene)
     else:  # the scene the window opens on: the default lesson's default step, at its start
-        from relviz.lessons import DEFAULT_LESSON, DEFAULT_STEP, load_lesson
+        from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, load_lesson
 
         scene = load_lesson(DEFAULT_LESSON).steps[DEFAULT_STEP].scene_at(0.0)
     changes = {}
@@ -143,10 +143,10 @@ def _panel(args) -> int:
 
 
 def _lessons(args) -> int:
-    from relviz.lessons import lesson_names, load_lesson
+    from relviz.teaching.lessons import lesson_names, load_lesson
 
     if args.json:
-        from relviz.worksheet import lessons_json
+        from relviz.teaching.worksheet import lessons_json
         print(lessons_json(args.language))
         return 0
     for name in lesson_names():
@@ -156,19 +156,21 @@ def _lessons(args) -> int:
 
 
 def _worksheet(args) -> int:
-    from relviz.lessons import lesson_names
-    from relviz.worksheet import write_worksheet
+    from relviz.teaching.lessons import lesson_names
+    from relviz.render.gl import render_scenes
+    from relviz.teaching.worksheet import write_worksheet
 
     if args.name not in lesson_names():
         _check_readable_file(args.name)
-    path = write_worksheet(args.name, args.output, answers=args.answers, size=args.size, language=args.language)
+    path = write_worksheet(args.name, args.output, lambda scenes: render_scenes(scenes, args.size),
+                           answers=args.answers, language=args.language)
     args.written = True
     print(f"wrote {path}{' (with answers)' if args.answers else ''}")
     return 0
 
 
 def _lesson(args) -> int:
-    from relviz.lessons import Lesson, lesson_names
+    from relviz.teaching.lessons import Lesson, lesson_names
     from relviz.movie import DEFAULT_FPS, DEFAULT_MOVIE_SIZE, HOLD_SECONDS, export_lesson, parse_steps
 
     size = args.size or DEFAULT_MOVIE_SIZE

@@ -28,7 +28,7 @@ from typing import TextIO
 import numpy as np
 
 from relviz.fonts import label_font
-from relviz.lessons import Lesson, Step
+from relviz.teaching.lessons import Lesson, Step
 from relviz.scene import Scene
 
 STILL_SECONDS = 2.0

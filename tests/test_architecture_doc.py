@@ -168,19 +168,24 @@ def test_a_right_reference_passes(reference):
 # -- the layers of the page's diagram: an import may only go to its own layer or one below ------
 
 LAYERS = [
-    {"physics", "catalog", "colour", "resources", "outputs", "fonts", "quadrature", "__init__"},
+    {"physics", "sky.catalog", "colour", "resources", "outputs", "fonts", "quadrature", "__init__"},
     {"scene"},
-    {"view", "lessons", "probe", "named_sky", "questions", "glossary", "progress"},
-    {"render", "labels"},
-    {"gui", "figures", "movie", "bench", "worksheet"},
+    {"view", "probe", "sky.named", "teaching"},
+    {"render", "sky.labels"},
+    {"gui", "figures", "movie", "bench"},
     {"cli", "__main__"},
 ]
+# The two wings are placed module by module: the sky's catalogue is data, its named objects a view's,
+# its labels a renderer's; the teaching wing (lessons, questions, glossary, progress, worksheet) is one.
+WINGS = {"sky"}
 
 
 def layer_of(module: str) -> int:
-    """The rank of relviz.X... in LAYERS (X the first component under relviz)."""
+    """The rank of relviz.X... (relviz.X.Y for a wing in WINGS) in LAYERS."""
     parts = module.split(".")
     top = parts[1] if len(parts) > 1 else "__init__"
+    if top in WINGS and len(parts) > 2:
+        top = f"{top}.{parts[2]}"
     ranks = [rank for rank, names in enumerate(LAYERS) if top in names]
     assert ranks, f"{module} is in no layer of docs/architecture.md: place it there and in LAYERS"
     return ranks[0]
@@ -216,6 +221,6 @@ def test_the_layer_check_sees_an_upward_import():
     sources = {"relviz.physics.optics": "import numpy\nfrom relviz.physics.rays import ray_origin",
                "relviz.scene.model": "from relviz.render.gl import Renderer",
                "relviz.view": "import relviz.gui.model",
-               "relviz.gui.plots": "from relviz.lessons import Lesson"}
+               "relviz.gui.plots": "from relviz.teaching.lessons import Lesson"}
     assert upward_imports(sources) == ["relviz.scene.model imports relviz.render.gl",
                                        "relviz.view imports relviz.gui.model"]

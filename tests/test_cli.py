@@ -274,14 +274,14 @@ def test_probe_json_far_away_parses_strictly(capsys, observer, r_max):
     ["lessons"],
 ])
 def test_ctrl_c_ends_any_command_with_one_line_and_status_130(argv, monkeypatch, capsys):
-    import relviz.lessons
+    import relviz.teaching.lessons
     import relviz.probe
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
     monkeypatch.setattr(relviz.probe, "probe", interrupted)
-    monkeypatch.setattr(relviz.lessons, "lesson_names", interrupted)
+    monkeypatch.setattr(relviz.teaching.lessons, "lesson_names", interrupted)
     try:
         status = main(argv)
     except KeyboardInterrupt:

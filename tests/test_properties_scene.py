@@ -26,7 +26,7 @@ hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from relviz.lessons import Lesson, LessonError  # noqa: E402
+from relviz.teaching.lessons import Lesson, LessonError  # noqa: E402
 from relviz.physics.camera import LOOKS, MAX_FOV, PROJECTIONS  # noqa: E402
 from relviz.physics.orbits import R_MIN, effective_potential  # noqa: E402
 from relviz.scene import EFFECT_ORDER, FIELDS, Scene, SceneError  # noqa: E402

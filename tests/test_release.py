@@ -27,7 +27,7 @@ from PIL import Image
 
 import relviz
 from relviz.cli import main
-from relviz.lessons import DEFAULT_LESSON, DEFAULT_STEP, load_lesson
+from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, load_lesson
 from relviz.render.png import read_png_scene
 from test_readme import is_blank
 

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
-from relviz.catalog import load_star_catalogue
+from relviz.sky.catalog import load_star_catalogue
 from relviz.figures.figure import Figure, Panel, scene
 from relviz.figures.geometry import (
     aimed,

@@ -23,7 +23,7 @@ from PySide6.QtWidgets import QApplication
 
 from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
-from relviz.lessons import DEFAULT_LESSON, DEFAULT_STEP, LessonError, languages, lesson_names
+from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, LessonError, languages, lesson_names
 from relviz.outputs import atomic_file
 
 FIRST_FRAME_TIMEOUT_MS = 180_000

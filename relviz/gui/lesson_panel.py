@@ -3,7 +3,7 @@ text (for a projector), step through them and play each step's animation. A step
 batched scene change.
 
 A step's questions are asked below its text and its find-it tasks judge the clicks on the view
-(relviz.questions: right or wrong, the explanation, try again). A predict question holds the step's
+(relviz.teaching.questions: right or wrong, the explanation, try again). A predict question holds the step's
 switches and text back until it is answered. The glossary's terms in the text are links. Progress
 (steps seen, questions answered, tasks found, the step to resume at) is kept in the settings
 (QSettings) between runs; the teacher notes show only in the teacher view."""
@@ -36,16 +36,16 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from relviz.glossary import GLOSSARY_SCHEME, glossary_term, keep_together, narration_html, term_html
+from relviz.teaching.glossary import GLOSSARY_SCHEME, glossary_term, keep_together, narration_html, term_html
 from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.gui.player import Player
-from relviz.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
-from relviz.progress import Progress
-from relviz.questions import Question, Task, Verdict
+from relviz.teaching.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
+from relviz.teaching.progress import Progress
+from relviz.teaching.questions import Question, Task, Verdict
 from relviz.scene import SceneError
 
-PROGRESS_KEY = "lessons/progress"  # the QSettings key of the progress (relviz.progress JSON)
+PROGRESS_KEY = "lessons/progress"  # the QSettings key of the progress (relviz.teaching.progress JSON)
 TEXT_TAB, QUESTIONS_TAB, TEACHER_TAB = range(3)
 LINK_COLOUR = "#8cc8ff"  # the glossary links in the narration: readable on the dark panel
 RIGHT_MARK, WRONG_MARK = "✔", "✘"  # with the words: the outcome is not told by colour alone
@@ -73,7 +73,7 @@ def shipped_lesson(name: str) -> Lesson | LessonError:
 
 @functools.lru_cache(maxsize=None)
 def translated_lesson(name: str, language: str) -> Lesson | LessonError:
-    """A shipped lesson in another language (relviz.lessons.translated), read once per session."""
+    """A shipped lesson in another language (relviz.teaching.lessons.translated), read once per session."""
     try:
         return translated(load_lesson(name), language)
     except LessonError as error:
@@ -116,7 +116,7 @@ def _scrolling(widget: QWidget) -> QScrollArea:
     return area
 
 
-# relviz.questions.VERDICT_WORDS, gathered for the translation (a test holds the two lists together)
+# relviz.teaching.questions.VERDICT_WORDS, gathered for the translation (a test holds the two lists together)
 TRANSLATED_VERDICTS = (
     QT_TRANSLATE_NOOP("Verdict", "Choose one of the answers."), QT_TRANSLATE_NOOP("Verdict", "Right."),
     QT_TRANSLATE_NOOP("Verdict", "Not quite."), QT_TRANSLATE_NOOP("Verdict", "Give a number."),
@@ -361,7 +361,7 @@ class LessonPanel(QWidget):
         return translated_lesson(name, self.language)
 
     def set_language(self, language: str) -> None:
-        """Show the lessons in ``language`` (relviz.lessons.languages(); the window's own words are
+        """Show the lessons in ``language`` (relviz.teaching.lessons.languages(); the window's own words are
         in the language of the translator installed: relviz.gui.i18n)."""
         self.language = language
         self._list_lessons()

@@ -1,9 +1,9 @@
 """What the view paints over its picture with a QPainter (the view is a native window: no widget can
 be drawn over it): the labels (L: names at each image, the silhouette's edge and the Einstein ring as
 curves, the angle scale from the centre), the divided view's divider and the titles of its halves
-(D), the presentation's effect strip, caption and blank screen. Positions come from relviz.labels
+(D), the presentation's effect strip, caption and blank screen. Positions come from relviz.sky.labels
 (device pixels); the painter works in logical pixels. The names are drawn in the window's language
-(relviz.labels and relviz.named_sky keep English ones for the headless figures; star names are the
+(relviz.sky.labels and relviz.sky.named keep English ones for the headless figures; star names are the
 IAU's in every language)."""
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QPoint, QPointF, QRectF, QSizeF, Q
 from PySide6.QtGui import QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen
 
 from relviz.gui.i18n import number, translate
-from relviz.labels import Curve, ImageLabel, ViewLabels
-from relviz.named_sky import RING, SILHOUETTE
+from relviz.sky.labels import Curve, ImageLabel, ViewLabels
+from relviz.sky.named import RING, SILHOUETTE
 from relviz.render.panel import effects_on
 
 CURVE_NAME_POINTS = 9  # the curves' and the angle scale's names
@@ -28,7 +28,7 @@ LABEL_RADIUS = 7.0  # px: the circle round each labelled image
 CURVE_COLOURS = {SILHOUETTE: "#ff6a5a", RING: "#5ad2ff"}
 LABEL_COLOUR, SCALE_COLOUR = "#ffe066", "#c8ccd6"
 ON_COLOUR, OFF_COLOUR, INERT_COLOUR = "#3d7bd9", "#2a2d35", "#1d1f24"
-# The names drawn on the sky that are not a star's (relviz.named_sky.SKY_PLACES and CURVES)
+# The names drawn on the sky that are not a star's (relviz.sky.named.SKY_PLACES and CURVES)
 SKY_NAMES = (
     QT_TRANSLATE_NOOP("SkyName", "LMC"), QT_TRANSLATE_NOOP("SkyName", "SMC"),
     QT_TRANSLATE_NOOP("SkyName", "Galactic centre"), QT_TRANSLATE_NOOP("SkyName", "north pole"),

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from PySide6.QtCore import QObject, QTimer, Signal
 
 from relviz.gui.model import SceneModel
-from relviz.lessons import Animation
+from relviz.teaching.lessons import Animation
 from relviz.physics.orbits import proper_time_span
 from relviz.scene import Scene, SceneError
 

@@ -15,7 +15,7 @@ import numpy as np
 from PySide6.QtCore import QT_TRANSLATE_NOOP
 
 from relviz.gui.i18n import number, translate
-from relviz.labels import angle_from_centre, angle_from_hole
+from relviz.sky.labels import angle_from_centre, angle_from_hole
 from relviz.physics.camera import pixel_to_direction
 from relviz.physics.optics import trace
 from relviz.physics.rays import ORIGIN_NAMES

@@ -34,7 +34,7 @@ from relviz.gui.i18n import translate
 from relviz.gui.model import SceneModel, one_line
 from relviz.gui.overlay import Overlay, covered, effect_words, half_titles, paint_labels, paint_overlay
 from relviz.gui.readout import RayReadout, probe_pixel
-from relviz.labels import ViewLabels, view_labels
+from relviz.sky.labels import ViewLabels, view_labels
 from relviz.physics.camera import MAX_FOV
 from relviz.render.context import GL_FLOOR
 from relviz.render.gl import read_rgb
@@ -330,7 +330,7 @@ class Viewport(QWidget):
         self._probe_again()
 
     def set_labels(self, on: bool, names: tuple[str, ...] | None = None) -> None:
-        """Labels over the view (relviz.labels): of ``names`` only, or (None) of every object in view."""
+        """Labels over the view (relviz.sky.labels): of ``names`` only, or (None) of every object in view."""
         self.labels_on, self.label_names = on, names
         self.update()
 

@@ -39,7 +39,7 @@ from PySide6.QtWidgets import (
 )
 
 from relviz import __version__
-from relviz.glossary import keep_together
+from relviz.teaching.glossary import keep_together
 from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects, effect_name
 from relviz.gui.i18n import number, translate
 from relviz.gui.lesson_panel import LessonPanel
@@ -49,7 +49,7 @@ from relviz.gui.player import Player
 from relviz.gui.plots import PlotsPanel
 from relviz.gui.readout import RayReadout
 from relviz.gui.viewport import LOOK_SHORTCUTS, LOOK_SIDEWAYS, Frame, Viewport
-from relviz.labels import view_labels
+from relviz.sky.labels import view_labels
 from relviz.render.panel import DEFAULT_COLUMNS, compared_effect, effect_panel
 from relviz.render.png import read_png_scene, write_png
 from relviz.scene import EFFECT_ORDER, Scene, SceneError

@@ -95,3 +95,10 @@ class Renderer:
         with self.ctx:
             self.scene_renderer.draw(view, self.width, self.height, linear=True)
             return self.scene_renderer.linear_light(self.width, self.height)
+
+
+def render_scenes(scenes, size: tuple[int, int]) -> list[np.ndarray]:
+    """The scenes rendered offscreen at ``size`` = (width, height), in one context (a worksheet's
+    pictures, a lesson check's steps)."""
+    with Renderer(*size) as renderer:
+        return [renderer.render(scene) for scene in scenes]

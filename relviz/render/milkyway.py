@@ -6,7 +6,7 @@ import functools
 
 import numpy as np
 
-from relviz.catalog import equirect_uv, load_milky_way
+from relviz.sky.catalog import equirect_uv, load_milky_way
 
 MILKY_WAY_RADIANCE = 8.0  # bolometric radiance of a texel of unit flux: the panorama's brightness scale
 

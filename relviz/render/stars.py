@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from relviz.catalog import load_star_catalogue
+from relviz.sky.catalog import load_star_catalogue
 from relviz.colour import blackbody_rgb
 from relviz.physics.camera import direction_to_pixel
 from relviz.physics.images import (

@@ -1,9 +1,9 @@
-"""Star catalogue and Milky Way panorama (relviz.catalog, data/stars.npz, data/milkyway.png)."""
+"""Star catalogue and Milky Way panorama (relviz.sky.catalog, data/stars.npz, data/milkyway.png)."""
 
 import numpy as np
 import pytest
 
-from relviz.catalog import (DEFAULT_BV, MILKY_WAY_TEMPERATURE_RANGE, SUN_BOLOMETRIC_ABSOLUTE_MAGNITUDE,
+from relviz.sky.catalog import (DEFAULT_BV, MILKY_WAY_TEMPERATURE_RANGE, SUN_BOLOMETRIC_ABSOLUTE_MAGNITUDE,
                             bolometric_correction_v, effective_temperature_from_bv, equirect_directions,
                             equirect_uv, load_milky_way, load_star_catalogue)
 from relviz.colour import blackbody_rgb, luminance

@@ -1,7 +1,7 @@
 """Labels (L) where the renderer draws what they name, and the readout's angles as the narration
 quotes them (issue 17).
 
-The star labels come from relviz.labels (relviz.physics.images, the aberration and the projection);
+The star labels come from relviz.sky.labels (relviz.physics.images, the aberration and the projection);
 the blobs from the GL renderer: each labelled image, ghosts included, must be the brightest spot
 within 1.5 px of its label. The readout's angles from the view's centre and from the hole, read at
 the silhouette's edge (where the rays' origin changes), at the Einstein ring (where φ∞ = 180°) and at
@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 
 from relviz.gui.readout import probe_pixel
-from relviz.labels import einstein_ring, view_labels
-from relviz.named_sky import sky_objects
-from relviz.lessons import load_lesson
+from relviz.sky.labels import einstein_ring, view_labels
+from relviz.sky.named import sky_objects
+from relviz.teaching.lessons import load_lesson
 from relviz.render.stars import drawn_stars, star_sprites
 from relviz.view import View
 

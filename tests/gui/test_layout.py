@@ -21,7 +21,7 @@ from PySide6.QtWidgets import QAbstractButton, QApplication, QDockWidget, QGroup
 from gui_helpers import destroy_now
 from relviz.gui.i18n import install_translators
 from relviz.gui.lesson_panel import ElidedComboBox, breakable, shipped_lesson, translated_lesson
-from relviz.lessons import lesson_names
+from relviz.teaching.lessons import lesson_names
 
 SIZES = ((1024, 768), (1280, 800), (1920, 1080))
 LANGUAGES = ("en", "fr")

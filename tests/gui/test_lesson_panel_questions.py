@@ -11,12 +11,12 @@ from PySide6.QtGui import QTextDocument
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QAbstractButton, QComboBox, QLineEdit
 
-from relviz.catalog import load_star_catalogue
-from relviz.lessons import Lesson
+from relviz.sky.catalog import load_star_catalogue
+from relviz.teaching.lessons import Lesson
 from relviz.physics.camera import direction_to_pixel
 from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.rays import SKY
-from relviz.questions import NO_BREAK
+from relviz.teaching.questions import NO_BREAK
 
 from gui_helpers import destroy_now
 from test_layout import sized_window, walk_panels  # noqa: F401 (sized_window is a fixture)

@@ -22,8 +22,8 @@ from relviz.gui.effects_panel import EFFECT_NAMES
 from relviz.gui.lesson_panel import TRANSLATED_VERDICTS, QuestionBox, shipped_lesson, translated_lesson
 from relviz.gui.overlay import EFFECT_WORDS, SKY_NAMES, curve_text, effect_words, image_text, scale_text
 from relviz.gui.readout import observer_readouts, probe_pixel
-from relviz.named_sky import CURVES, SKY_PLACES
-from relviz.questions import NO_BREAK, VERDICT_WORDS
+from relviz.sky.named import CURVES, SKY_PLACES
+from relviz.teaching.questions import NO_BREAK, VERDICT_WORDS
 from relviz.render.panel import EFFECT_LABELS
 from relviz.gui.window import MainWindow
 
@@ -259,7 +259,7 @@ def test_the_views_description_follows_the_step_and_the_switches(sized_window, s
 
 
 def test_the_translation_tables_hold_every_word_of_the_headless_names():
-    """The window's tables name what relviz.questions, relviz.named_sky and relviz.render.panel
+    """The window's tables name what relviz.teaching.questions, relviz.sky.named and relviz.render.panel
     name (those stay English for the command line and the figures)."""
     assert set(TRANSLATED_VERDICTS) == set(VERDICT_WORDS)
     assert set(SKY_NAMES) == {name for name, _ in SKY_PLACES} | set(CURVES)

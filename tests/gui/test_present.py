@@ -14,7 +14,7 @@ from PIL import Image
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
-from relviz.glossary import keep_together
+from relviz.teaching.glossary import keep_together
 
 LESSON = "05_multiple_images"
 

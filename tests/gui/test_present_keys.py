@@ -15,10 +15,10 @@ from PySide6.QtWidgets import QApplication
 
 from relviz.gui.viewport import REFINE_DELAY_MS
 from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, covered, curve_name_box, strip_badges
-from relviz.glossary import keep_together
-from relviz.labels import view_labels
-from relviz.named_sky import CURVES, RING, SILHOUETTE
-from relviz.lessons import lesson_names, load_lesson
+from relviz.teaching.glossary import keep_together
+from relviz.sky.labels import view_labels
+from relviz.sky.named import CURVES, RING, SILHOUETTE
+from relviz.teaching.lessons import lesson_names, load_lesson
 from relviz.render.panel import divided_labels, divided_scenes, effects_on
 from relviz.scene import EFFECT_ORDER
 

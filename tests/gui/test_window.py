@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from relviz.glossary import narration_html
+from relviz.teaching.glossary import narration_html
 from relviz.gui.effects_panel import EFFECT_NAMES
 from relviz.gui.lesson_panel import LINK_COLOUR, shipped_lesson
-from relviz.lessons import DEFAULT_LESSON, DEFAULT_STEP, lesson_names
+from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, lesson_names
 from relviz.render.png import read_png_scene
 from relviz.scene import EFFECT_ORDER, Scene
 
@@ -173,7 +173,7 @@ def test_space_plays_and_pauses(window):
 
 
 def test_an_opened_scene_closes_the_lesson_and_an_unreadable_lesson_says_why(window, tmp_path, monkeypatch):
-    from relviz.lessons import LessonError
+    from relviz.teaching.lessons import LessonError
 
     panel = window.lesson_panel
     assert panel.lesson is None and panel.chooser.currentIndex() == -1  # a scene, not a lesson

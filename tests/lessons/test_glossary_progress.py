@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import re
 
-from relviz.glossary import GLOSSARY, NO_BREAK, WORD_JOINER, glossary_term, keep_together, narration_html
-from relviz.lessons import lesson_names, load_lesson
-from relviz.progress import Progress
+from relviz.teaching.glossary import GLOSSARY, NO_BREAK, WORD_JOINER, glossary_term, keep_together, narration_html
+from relviz.teaching.lessons import lesson_names, load_lesson
+from relviz.teaching.progress import Progress
 
 
 def test_the_narration_is_escaped_before_links_are_added():

@@ -1,12 +1,12 @@
 """The presenting keys of a lesson step: ``caption`` (short, every shipped step has one) and
-``labels`` (names relviz.named_sky knows); a bad one is a LessonError naming the step and the key."""
+``labels`` (names relviz.sky.named knows); a bad one is a LessonError naming the step and the key."""
 
 from __future__ import annotations
 
 import pytest
 
-from relviz.lessons import CAPTION_MAX_CHARACTERS, Lesson, LessonError, lesson_names, load_lesson
-from relviz.named_sky import known_names
+from relviz.teaching.lessons import CAPTION_MAX_CHARACTERS, Lesson, LessonError, lesson_names, load_lesson
+from relviz.sky.named import known_names
 
 LESSON = """title = "t"
 summary = "s"

@@ -8,8 +8,8 @@ import textwrap
 
 import pytest
 
-from relviz import lessons
-from relviz.lessons import (
+from relviz.teaching import lessons
+from relviz.teaching.lessons import (
     DEFAULT_LESSON, DEFAULT_STEP, FAR_FACTOR, Animation, Lesson, LessonError, Step, lesson_names,
     load_lesson)
 from relviz.physics import orbits
@@ -404,7 +404,7 @@ def test_frames_need_a_positive_rate():
 
 
 def test_the_lesson_module_imports_neither_qt_nor_gl():
-    code = ("import sys, relviz.lessons; "
+    code = ("import sys, relviz.teaching.lessons; "
             "bad = [m for m in sys.modules if m.split('.')[0] in ('PySide6', 'moderngl', 'pyqtgraph')]; "
             "print(bad); sys.exit(1 if bad else 0)")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

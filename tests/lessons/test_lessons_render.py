@@ -5,7 +5,7 @@ sees only the silhouette.)"""
 import numpy as np
 import pytest
 
-from relviz.lessons import lesson_names, load_lesson
+from relviz.teaching.lessons import lesson_names, load_lesson
 from relviz.view import View
 
 

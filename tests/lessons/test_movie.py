@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from relviz.cli import main
-from relviz.lessons import Lesson, lesson_names, load_lesson
+from relviz.teaching.lessons import Lesson, lesson_names, load_lesson
 from relviz.movie import CAPTION_BAND, HOLD_SECONDS, STILL_SECONDS, frame_count
 from relviz.render.png import read_png_scene
 

@@ -19,7 +19,7 @@ from PIL import ImageFont
 
 import relviz.movie
 from relviz.cli import main
-from relviz.lessons import Lesson
+from relviz.teaching.lessons import Lesson
 from relviz.movie import (FRAME_NAMES, ProgressBar, burn_caption, caption_size, frame_count, frame_name,
                           step_caption, step_frames)
 

@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from relviz.catalog import load_star_catalogue
-from relviz.lessons import load_lesson, lesson_names
+from relviz.sky.catalog import load_star_catalogue
+from relviz.teaching.lessons import load_lesson, lesson_names
 from relviz.physics.images import image_azimuth
 from relviz.physics.optics import trace
 from relviz.physics.orbits import effective_potential, hyperbolic_threshold_speed, tau_at_radius

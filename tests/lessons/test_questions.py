@@ -16,11 +16,11 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from relviz.lessons import LessonError, Lesson, lesson_names
+from relviz.teaching.lessons import LessonError, Lesson, lesson_names
 from relviz.physics.camera import direction_to_pixel
 from relviz.physics.orbits import hyperbolic_threshold_speed, tau_at_radius
 from relviz.physics.rays import ORIGIN_NAMES
-from relviz.questions import NO_BREAK, Question, Task, star_image_pixel, trace_pixels, with_unit
+from relviz.teaching.questions import NO_BREAK, Question, Task, star_image_pixel, trace_pixels, with_unit
 from relviz.view import View
 
 from test_narration import (L00, L01, L02, L03, L04, L05, L06, L07, L08, L09, L10, Look, circular_periods,

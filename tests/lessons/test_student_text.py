@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-from relviz.lessons import lesson_names, load_lesson
+from relviz.teaching.lessons import lesson_names, load_lesson
 from relviz.scene import FIELDS
 
 TYPO_NOTE = re.compile(r"\btypos?\b|misprint|garbled|\berrat(?:um|a)\b|\bprinted\b|mistake in the paper", re.IGNORECASE)

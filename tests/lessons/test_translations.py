@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from relviz.cli import main
-from relviz.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
-from relviz.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
+from relviz.teaching.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
+from relviz.teaching.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
 
 FRENCH = lesson_names()  # all eleven lessons
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}
@@ -68,7 +68,7 @@ def test_every_lesson_is_french_throughout_with_the_same_numbers(name):
 def test_a_lesson_without_a_translation_stays_english_and_an_unknown_language_is_refused(tmp_path, monkeypatch):
     (tmp_path / "toy.toml").write_text('title = "t"\nsummary = "s"\n[[step]]\ntext = "x"\n', encoding="utf-8")
     (tmp_path / "fr").mkdir()
-    monkeypatch.setattr("relviz.lessons.resource_dir", lambda kind: tmp_path)
+    monkeypatch.setattr("relviz.teaching.lessons.resource_dir", lambda kind: tmp_path)
     english = Lesson.load(tmp_path / "toy.toml")
     assert translated(english, "fr") == english
     monkeypatch.undo()
@@ -93,7 +93,7 @@ def test_a_bad_translation_names_its_field(tmp_path, monkeypatch, table, field):
                        'find = "bluest"\nhint = "h"\nexplain = "e"\n', encoding="utf-8")
     (tmp_path / "fr").mkdir()
     (tmp_path / "fr" / "toy.toml").write_text(table + "\n", encoding="utf-8")
-    monkeypatch.setattr("relviz.lessons.resource_dir", lambda kind: tmp_path)
+    monkeypatch.setattr("relviz.teaching.lessons.resource_dir", lambda kind: tmp_path)
     with pytest.raises(LessonError) as error:
         translated(Lesson.load(english), "fr")
     assert error.value.step == 1 and error.value.field == field, str(error.value)
@@ -104,7 +104,7 @@ def test_a_translated_caption_is_shown_and_one_too_long_is_refused(tmp_path, mon
     english.write_text('title = "t"\nsummary = "s"\n[[step]]\ntext = "x"\ncaption = "A caption."\n', encoding="utf-8")
     (tmp_path / "fr").mkdir()
     french = tmp_path / "fr" / "toy.toml"
-    monkeypatch.setattr("relviz.lessons.resource_dir", lambda kind: tmp_path)
+    monkeypatch.setattr("relviz.teaching.lessons.resource_dir", lambda kind: tmp_path)
     french.write_text('[[step]]\ncaption = "Une légende."\n', encoding="utf-8")
     assert translated(Lesson.load(english), "fr").steps[0].caption == "Une légende."
     french.write_text(f'[[step]]\ncaption = "{"é" * (CAPTION_MAX_CHARACTERS + 1)}"\n', encoding="utf-8")
@@ -154,7 +154,7 @@ def test_french_narration_links_inflected_and_elided_terms_to_their_entry():
 
 @pytest.mark.parametrize("answers", [False, True], ids=["student", "teacher"])
 def test_the_french_worksheet_has_no_english_and_french_colons(answers):
-    from relviz.worksheet import worksheet_html
+    from relviz.teaching.worksheet import worksheet_html
 
     lesson = load_lesson("02_light_bending", "fr")
     page = worksheet_html(lesson, answers, lambda scenes: [np.zeros((4, 4, 3), np.uint8)] * len(scenes), "fr")

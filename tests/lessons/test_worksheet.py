@@ -11,7 +11,7 @@ import pytest
 from PIL import Image
 
 from relviz.cli import main
-from relviz.lessons import lesson_names, load_lesson
+from relviz.teaching.lessons import lesson_names, load_lesson
 
 PICTURE = (96, 72)  # small pictures: the test reads them, nobody looks at them
 

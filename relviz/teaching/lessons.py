@@ -22,7 +22,7 @@ from typing import Any
 
 
 from relviz.physics.orbits import FAR_FACTOR, OrbitParameterError, far_proper_time
-from relviz.questions import Question, QuestionError, Task, read_questions, read_tasks
+from relviz.teaching.questions import Question, QuestionError, Task, read_questions, read_tasks
 from relviz.resources import resource_dir
 from relviz.scene import FIELDS, Scene, SceneError, field_spec
 from relviz.scene import flatten_changes  # the dotted keys with_changes applies
@@ -94,7 +94,7 @@ class Step:
     """One step of a lesson: its scene (``set`` applied), text, and optional animation.
 
     ``changes`` holds the dotted keys the step's ``set`` named and their values. ``asking`` holds
-    its teacher note, questions and find-it tasks (relviz.questions).
+    its teacher note, questions and find-it tasks (relviz.teaching.questions).
     """
 
     title: str
@@ -103,7 +103,7 @@ class Step:
     animation: Animation | None = None
     changes: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
     caption: str = ""  # the short caption shown while presenting (the text stays in the panel)
-    labels: tuple[str, ...] = ()  # what the view labels on this step (relviz.named_sky.known_names)
+    labels: tuple[str, ...] = ()  # what the view labels on this step (relviz.sky.named.known_names)
     asking: Asking = field(default_factory=lambda: Asking())
 
     @property
@@ -349,12 +349,12 @@ class _LessonReader:
 
     def _presenting(self, table: dict[str, Any], number: int) -> tuple[str, tuple[str, ...]]:
         """The step's presenting caption (at most CAPTION_MAX_CHARACTERS; "" if none) and the names it
-        labels (each one of relviz.named_sky.known_names())."""
+        labels (each one of relviz.sky.named.known_names())."""
         caption = self._caption(table, number) if "caption" in table else ""
         names = table.get("labels", [])
         if not isinstance(names, list) or not all(isinstance(name, str) for name in names):
             raise self.error(f"expected a list of names, got {describe(names)}", number, "labels")
-        from relviz.named_sky import known_names  # the star catalogue, read only for lessons that label
+        from relviz.sky.named import known_names  # the star catalogue, read only for lessons that label
 
         known = known_names() if names else ()
         for name in names:
@@ -371,7 +371,7 @@ class _LessonReader:
         return caption
 
     def _asking(self, table: dict[str, Any], number: int, previous: Scene) -> Asking:
-        """The step's teacher note, questions and tasks (relviz.questions reads and checks them)."""
+        """The step's teacher note, questions and tasks (relviz.teaching.questions reads and checks them)."""
         teacher = self._text(table, "teacher", number) if "teacher" in table else ""
         try:
             questions = read_questions(table.get("question", []))

@@ -19,13 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from relviz.glossary import keep_together
-from relviz.lessons import Lesson, Step, lesson_names, load_lesson, translated
+from relviz.teaching.glossary import keep_together
+from relviz.teaching.lessons import Lesson, Step, lesson_names, load_lesson, translated
 from relviz.outputs import atomic_file, check_output
-from relviz.questions import Question, Task
+from relviz.teaching.questions import Question, Task
 from relviz.scene import Scene
 
-PICTURE_SIZE = (480, 360)
 WORDS = {  # the worksheet's own words, by language (a lesson's words come from its translation)
     "en": {"predict": " (predict before you look)", "answer": "Answer", "right": "right", "wrong": "wrong",
            "find": "Find it", "mark": "Mark it on the picture (in the window, click it: relviz judges the click).",
@@ -200,21 +199,14 @@ def worksheet_html(lesson: Lesson, answers: bool, render: Callable[[Sequence[Sce
             + "\n".join(sections) + "</body></html>\n")
 
 
-def render_headless(scenes: Sequence[Scene], size: tuple[int, int] = PICTURE_SIZE) -> list[np.ndarray]:
-    """The scenes rendered offscreen at ``size`` (relviz.render.gl)."""
-    from relviz.render.gl import Renderer
-
-    with Renderer(*size) as renderer:
-        return [renderer.render(scene) for scene in scenes]
-
-
-def write_worksheet(name_or_path: str, output: str | Path, answers: bool = False,
-                    size: tuple[int, int] = PICTURE_SIZE, language: str = "en") -> Path:
+def write_worksheet(name_or_path: str, output: str | Path, render: Callable[[Sequence[Scene]], list[np.ndarray]],
+                    answers: bool = False, language: str = "en") -> Path:
     """Write the worksheet of a lesson (shipped name or file) to ``output`` (.html), atomically, its
-    words in ``language`` where the lesson is translated."""
+    words in ``language`` where the lesson is translated; ``render`` turns the steps' scenes into
+    pictures (the command line's: offscreen OpenGL at the requested size)."""
     path = check_output(output, (".html", ".htm"), "worksheet")
     lesson = translated(Lesson.load(name_or_path), language)
-    page = worksheet_html(lesson, answers, lambda scenes: render_headless(scenes, size), language)
+    page = worksheet_html(lesson, answers, render, language)
     with atomic_file(path) as destination:
         destination.write_text(page, encoding="utf-8")
     return path

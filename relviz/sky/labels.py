@@ -28,7 +28,7 @@ from relviz.physics.images import (
 from relviz.physics.optics import E_R, trace
 from relviz.physics.rays import SKY, critical_look_angles
 from relviz.render.stars import image_orders
-from relviz.named_sky import RING, SILHOUETTE, sky_objects
+from relviz.sky.named import RING, SILHOUETTE, sky_objects
 from relviz.view import View
 
 LABEL_ORDERS = 4  # images k = 0 … 3: the direct one and three ghosts (the next lie within ~0.1″ of the edge)

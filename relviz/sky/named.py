@@ -1,7 +1,7 @@
-"""The objects a view can name (relviz.labels places them; a lesson step's ``labels`` lists them):
+"""The objects a view can name (relviz.sky.labels places them; a lesson step's ``labels`` lists them):
 the brightest stars by their proper names, the stars the lessons and figures name, fixed places on
 the sky, and the two curves (the silhouette's edge, the Einstein ring). Directions are J2000 unit
-vectors (relviz.catalog). No Qt, no GL."""
+vectors (relviz.sky.catalog). No Qt, no GL."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from relviz.catalog import load_star_catalogue
+from relviz.sky.catalog import load_star_catalogue
 from relviz.view import sky_unit_vector
 
 # The brightest stars of the shipped catalogue (V < 1.6, data/stars.npz) by Hipparcos number, with

@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from relviz.catalog import load_star_catalogue
+from relviz.sky.catalog import load_star_catalogue
 from relviz.physics.camera import direction_to_pixel, pixel_to_direction
 from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.optics import trace
