@@ -23,6 +23,7 @@ from typing import Any
 
 from relviz.physics.orbits import FAR_FACTOR, OrbitParameterError, far_proper_time
 from relviz.teaching.questions import Question, QuestionError, Task, read_questions, read_tasks
+from relviz.teaching.toml_lines import key_lines, line_of
 from relviz.resources import resource_dir
 from relviz.scene import FIELDS, Scene, SceneError, field_spec
 from relviz.scene import flatten_changes  # the dotted keys with_changes applies
@@ -44,19 +45,34 @@ ANIMATE_KEYS = ("key", "from", "to", "seconds")
 MAX_ANIMATION_SECONDS = 600.0
 """The longest animation of a step (the shipped ones take 30 s at most): a movie of it at 240 fps is
 144 001 frames, and nothing longer can make the window or an export run for hours or run out of memory."""
+MAX_STEPS = 50
+"""The most steps a lesson has (the shipped ones have 8 at most): every step's scenes are validated when
+the lesson is read, and the window reads every lesson of its folder when it starts."""
+MAX_LESSON_SECONDS = 1800.0
+"""The longest a lesson's animations last in all (the shipped ones: 60 s at most), half a class."""
+MAX_TASK_ORDER = 8
+"""The highest image or ring order a find-it task may ask for: the renderer draws no image of a higher
+order (relviz/render/stars.py MAX_ORDER, held equal by a test), so such a task could never be found."""
+MAX_WORD_CHARACTERS = 40
+"""The longest word (characters between spaces) of a lesson's text: a longer one cannot wrap and would
+widen the lesson panel and the window (the shipped lessons' longest is 32, a scene key in a teacher note)."""
 _VALIDATION_SAMPLES = 9   # points of each animation whose scenes are validated at load time
 _ORDER_PREFIX = re.compile(r"^(\d+)_")
 
 
 class LessonError(ValueError):
-    """An invalid lesson: names the file (``source``), the step (1-based, or None) and the field."""
+    """An invalid lesson: names the file (``source``), the line (from 1, or None where no line is at
+    fault: an unreadable file), the step (1-based, or None) and the field, in one line."""
 
-    def __init__(self, source: str, message: str, step: int | None = None, field: str = ""):
+    def __init__(self, source: str, message: str, step: int | None = None, field: str = "",
+                 line: int | None = None):
         self.source = source
+        self.line = line
         self.step = step
         self.field = field
         self.message = message
-        where = [source] + ([f"step {step}"] if step is not None else []) + ([field] if field else [])
+        where = ([source] + ([f"line {line}"] if line is not None else [])
+                 + ([f"step {step}"] if step is not None else []) + ([field] if field else []))
         super().__init__(": ".join(where + [message]))
 
 
@@ -183,22 +199,37 @@ TRANSLATED_KEYS = {"lesson": ("title", "summary", "step"),
                    "question": ("prompt", "choices", "explain"), "task": ("prompt", "hint", "explain")}
 
 
-def languages() -> list[str]:
-    """The lessons' languages: English, and each folder of translations in lessons/ (e.g. "fr")."""
-    return ["en"] + sorted(path.name for path in resource_dir("lessons").iterdir()
-                           if path.is_dir() and re.fullmatch(r"[a-z]{2}", path.name))
+def languages(folder: Path | None = None) -> list[str]:
+    """The lessons' languages: English, and each folder of translations in ``folder`` (default: the
+    shipped lessons' folder, lessons/), e.g. "fr"."""
+    folder = resource_dir("lessons") if folder is None else Path(folder)
+    try:
+        found = [path.name for path in folder.iterdir() if path.is_dir() and re.fullmatch(r"[a-z]{2}", path.name)]
+    except OSError:  # a lesson's folder that cannot be listed has no translations
+        found = []
+    return ["en"] + sorted(found)
+
+
+def translation_path(lesson: Lesson, language: str) -> Path:
+    """Where a lesson's translation into ``language`` is: beside the lesson's own file, in the folder
+    ``language`` (lessons/fr/00_welcome.toml for lessons/00_welcome.toml), never found by its name."""
+    return lesson.path.parent / language / lesson.path.name
 
 
 def translated(lesson: Lesson, language: str) -> Lesson:
     """The lesson with its words (titles, summary, captions, narration, teacher notes, questions' prompts,
-    choices and explanations, tasks' prompts, hints and explanations) from lessons/<language>/<name>.toml,
-    matched by position; whatever that file leaves out stays in English, and without such a file the
-    lesson is returned as it is. Scenes, answers and numbers' values are never translated."""
-    if language not in languages():
-        raise LessonError(lesson.name, f"no lessons in {language!r}; there are: {', '.join(languages())}",
+    choices and explanations, tasks' prompts, hints and explanations) from its translation beside its
+    file (:func:`translation_path`: <folder>/<language>/<file>), matched by position; whatever that
+    file leaves out stays in English, and without such a file the lesson is returned as it is (in a
+    language relviz has, or one its folder has). Scenes, answers and numbers' values are never translated."""
+    if language == "en":
+        return lesson
+    known = sorted(set(languages() + languages(lesson.path.parent)))
+    if language not in known:
+        raise LessonError(lesson.name, f"no lessons in {language!r}; there are: {', '.join(known)}",
                           field="language")
-    path = resource_dir("lessons") / language / f"{lesson.name}.toml"
-    if language == "en" or not path.is_file():
+    path = translation_path(lesson, language)
+    if not path.is_file():
         return lesson
     reader = _LessonReader(path)
     data = reader._parse()
@@ -247,6 +278,8 @@ def _translated_step(reader: _LessonReader, step: Step, table: Any, number: int)
                 if len(given) != len(english) or not all(isinstance(g, str) and g.strip() for g in given):
                     raise reader.error(f"expected {len(english)} non-empty strings, as in English", number,
                                        f"{where}.{key}")
+                for text in given:
+                    reader._check_words(text, number, f"{where}.{key}")
                 changes[key] = tuple(g.strip() for g in given) if kind == "question" else given[0].strip()
             new_items[index - 1] = dataclasses.replace(item, **changes)
         asking = dataclasses.replace(asking, **{f"{kind}s": tuple(new_items)})
@@ -281,8 +314,15 @@ class _LessonReader:
         self.path = path
         self.source = str(path)
 
+        self.text = ""  # the file's text, once read
+        self._lines: dict[str, int] | None = None
+
     def error(self, message: str, step: int | None = None, where: str = "") -> LessonError:
-        return LessonError(self.source, message, step, where)
+        """A LessonError at ``step`` and field ``where``, on the line of the file that holds that key
+        (relviz.teaching.toml_lines: the nearest key written, e.g. the step's header for one missing)."""
+        if self._lines is None:
+            self._lines = key_lines(self.text)
+        return LessonError(self.source, message, step, where, line_of(self._lines, step, where))
 
     def read(self) -> Lesson:
         data = self._parse()
@@ -297,28 +337,54 @@ class _LessonReader:
             raise self.error("a lesson needs at least one [[step]]", where="step")
         if not isinstance(tables, list) or not all(isinstance(table, dict) for table in tables):
             raise self.error("expected [[step]] tables", where="step")
-        steps = []
+        if len(tables) > MAX_STEPS:
+            raise self.error(f"at most {MAX_STEPS} steps in a lesson, got {len(tables)}", MAX_STEPS + 1)
+        steps, seconds = [], 0.0
         for number, table in enumerate(tables, start=1):
             steps.append(self._step(table, number, scene))
             scene = steps[-1].scene
+            seconds += steps[-1].animation.seconds if steps[-1].animation else 0.0
+            if seconds > MAX_LESSON_SECONDS:
+                raise self.error(f"the lesson's animations last {seconds:g} s up to here; at most "
+                                 f"{MAX_LESSON_SECONDS:g} s in all", number, "animate.seconds")
         return Lesson(name=self.path.stem, title=title, summary=summary, steps=tuple(steps),
                       path=self.path)
 
     def _parse(self) -> dict[str, Any]:
-        """The file's tables, read and parsed as a scene file is (regular file, size, depth)."""
+        """The file's tables, read and parsed as a scene file is (regular file, size, depth); a syntax
+        error on the line tomllib names, a file that is not UTF-8 on the line of its first bad byte."""
         try:
-            return scene_io.parse_toml(scene_io.read_text(self.path))
+            self.text = scene_io.read_text(self.path)
         except SceneError as exc:
-            raise self.error(exc.message, where=exc.field) from None
+            offset = re.search(r"at offset (\d+)\)$", exc.message)
+            line = self.path.read_bytes()[:int(offset.group(1))].count(b"\n") + 1 if offset else None
+            raise LessonError(self.source, exc.message, field=exc.field, line=line) from None
+        try:
+            return scene_io.parse_toml(self.text)
+        except SceneError as exc:
+            at = re.search(r" \(at line (\d+), column (\d+)\)$", exc.message)
+            if at is None:
+                raise self.error(exc.message, where=exc.field) from None
+            raise LessonError(self.source, f"{exc.message[:at.start()]} (column {at.group(2)})",
+                              field=exc.field, line=int(at.group(1))) from None
 
     def _text(self, table: Mapping[str, Any], key: str, step: int | None = None,
-              default: str | None = None) -> str:
+              default: str | None = None, words: bool = True) -> str:
         value = table.get(key, default)
         if value is None:
             raise self.error("missing (a non-empty string)", step, key)
         if not isinstance(value, str) or not value.strip():
             raise self.error(f"expected a non-empty string, got {describe(value)}", step, key)
+        if words:
+            self._check_words(value, step, key)
         return value.strip()
+
+    def _check_words(self, text: str, step: int | None, where: str) -> None:
+        """A LessonError for a word longer than MAX_WORD_CHARACTERS: it could not wrap."""
+        longest = max(text.split(), key=len, default="")
+        if len(longest) > MAX_WORD_CHARACTERS:
+            raise self.error(f"a word of {len(longest)} characters ({longest[:20]!r}…) cannot wrap: at most "
+                             f"{MAX_WORD_CHARACTERS}; put spaces in it", step, where)
 
     def _base_scene(self, table: Any, title: str) -> Scene:
         if not isinstance(table, dict):
@@ -364,10 +430,11 @@ class _LessonReader:
 
     def _caption(self, table: Mapping[str, Any], number: int) -> str:
         """The step's presenting caption: a non-empty string of at most CAPTION_MAX_CHARACTERS."""
-        caption = self._text(table, "caption", number)
+        caption = self._text(table, "caption", number, words=False)
         if len(caption) > CAPTION_MAX_CHARACTERS:
             raise self.error(f"at most {CAPTION_MAX_CHARACTERS} characters (one or two lines), got {len(caption)}",
                              number, "caption")
+        self._check_words(caption, number, "caption")
         return caption
 
     def _asking(self, table: dict[str, Any], number: int, previous: Scene) -> Asking:
@@ -378,10 +445,25 @@ class _LessonReader:
             tasks = read_tasks(table.get("task", []))
         except QuestionError as exc:
             raise self.error(exc.message, number, exc.field) from None
+        for index, task in enumerate(tasks, start=1):
+            if task.find in ("image", "ring") and task.order > MAX_TASK_ORDER:
+                raise self.error(f"expected an order of at most {MAX_TASK_ORDER}, got {task.order}: no image of a "
+                                 "higher order is drawn, so the task could never be found", number, f"task {index}.order")
+        self._check_asked_words(questions, tasks, number)
         if any(question.predict for question in questions) and not table.get("set"):
             raise self.error("a predict question needs the step's set: it is applied after the answer",
                              number, "question.predict")
         return Asking(teacher=teacher, questions=questions, tasks=tasks, before=previous)
+
+    def _check_asked_words(self, questions, tasks, number: int) -> None:
+        """Every word of the questions' and tasks' texts can wrap (MAX_WORD_CHARACTERS)."""
+        for kind, items, keys in (("question", questions, ("prompt", "choices", "explain")),
+                                  ("task", tasks, ("prompt", "hint", "explain"))):
+            for index, item in enumerate(items, start=1):
+                for key in keys:
+                    texts = getattr(item, key)
+                    for text in (texts,) if isinstance(texts, str) else texts:
+                        self._check_words(text, number, f"{kind} {index}.{key}")
 
     def _changes(self, table: Any, number: int) -> dict[str, Any]:
         if not isinstance(table, dict):
