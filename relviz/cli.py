@@ -143,16 +143,58 @@ def _panel(args) -> int:
 
 
 def _lessons(args) -> int:
-    from relviz.teaching.lessons import lesson_names, load_lesson
+    """The shipped lessons (or the FILEs given) listed, one unreadable one said and the rest listed
+    (status 1 if any was unreadable); ``relviz lessons check FILE…`` checks lesson files."""
+    from relviz.teaching.lessons import LessonError, lesson_names, load_lesson
 
+    if args.files[:1] == ["check"]:
+        return _check_lessons(args, args.files[1:])
+    for option in ("size", "no_render"):
+        if getattr(args, option) not in (None, False):
+            raise ValueError(f"--{option.replace('_', '-')}: only with relviz lessons check FILE…")
+    names = args.files or lesson_names()
     if args.json:
         from relviz.teaching.worksheet import lessons_json
-        print(lessons_json(args.language))
-        return 0
-    for name in lesson_names():
-        lesson = load_lesson(name)
-        print(f"{name}  ({len(lesson.steps)} steps)  {lesson.title}\n    {lesson.summary}")
-    return 0
+
+        text = lessons_json(args.language, names)
+        print(text)
+        return 1 if any("error" in entry for entry in json.loads(text)["lessons"]) else 0
+    status = 0
+    for name in names:
+        try:
+            lesson = load_lesson(name, args.language)
+        except LessonError as error:
+            print(printable_line(f"{name}  unreadable: {error}"))
+            status = 1
+            continue
+        print(printable_line(f"{lesson.name}  ({len(lesson.steps)} steps)  {lesson.title}"))
+        print("    " + printable_line(lesson.summary))
+    return status
+
+
+def _check_lessons(args, files: list[str]) -> int:
+    """``relviz lessons check FILE…``: each file's findings, one line each, then a line per file;
+    status 1 if any file has an error, 0 with warnings only."""
+    from relviz.teaching.check import RENDER_SIZE, check_lesson
+
+    if not files:
+        raise ValueError("check: give one or more lesson files (relviz lessons check FILE…)")
+    size = args.size or RENDER_SIZE
+    render = None
+    if not args.no_render:
+        from relviz.render.gl import render_scenes
+
+        def render(scenes):
+            return render_scenes(scenes, size)
+
+    status = 0
+    for path in files:
+        report = check_lesson(path, render)
+        for finding in report.findings:
+            print(printable_line(str(finding)))
+        print(printable_line(report.summary()), flush=True)
+        status = max(status, 1 if report.errors else 0)
+    return status
 
 
 def _worksheet(args) -> int:
@@ -311,10 +353,18 @@ def build_parser() -> argparse.ArgumentParser:
                         "doppler, intensity, lensing, gravitational_shift, amplification)")
     p.set_defaults(run=_panel)
 
-    p = commands.add_parser("lessons", help="list the shipped lessons")
+    p = commands.add_parser("lessons", help="list the shipped lessons (or lesson files); check lesson files",
+                            description="relviz lessons [FILE…]: list the shipped lessons, or the lesson files "
+                                        "given. relviz lessons check FILE…: check lesson files as the window "
+                                        "would use them (exit 1 on an error, 0 with warnings listed).")
+    p.add_argument("files", nargs="*", metavar="FILE", help="lesson files (default: the shipped lessons); "
+                                                            "'check FILE…' checks them")
     p.add_argument("--json", action="store_true",
                    help="every lesson with its steps: title, text, teacher note, questions and tasks")
     p.add_argument("--language", default="en", metavar="LANG", help="the lessons' language (en, fr; default en)")
+    p.add_argument("--size", type=parse_size, metavar="WxH",
+                   help="with check: the size each step is rendered at (default 160x120)")
+    p.add_argument("--no-render", action="store_true", help="with check: do not render the steps")
     p.set_defaults(run=_lessons)
 
     p = commands.add_parser("worksheet", help="a printable HTML worksheet of a lesson (one picture per step)")

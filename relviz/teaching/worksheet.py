@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from relviz.teaching.glossary import keep_together
-from relviz.teaching.lessons import Lesson, Step, lesson_names, load_lesson, translated
+from relviz.teaching.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
 from relviz.outputs import atomic_file, check_output
 from relviz.teaching.questions import Question, Task
 from relviz.scene import Scene
@@ -80,10 +80,16 @@ def lesson_dict(lesson: Lesson) -> dict:
     }
 
 
-def lessons_json(language: str = "en") -> str:
-    """Every shipped lesson, in teaching order, as one JSON document (in ``language`` where translated)."""
-    return json.dumps({"language": language,
-                       "lessons": [lesson_dict(load_lesson(name, language)) for name in lesson_names()]},
+def lessons_json(language: str = "en", names: Sequence[str] | None = None) -> str:
+    """Every shipped lesson in teaching order (or the lessons or files ``names``) as one JSON document,
+    in ``language`` where translated; one that cannot be read is its name and its ``error``."""
+    def entry(name: str) -> dict:
+        try:
+            return lesson_dict(load_lesson(name, language))
+        except LessonError as error:
+            return {"name": name, "error": str(error)}
+
+    return json.dumps({"language": language, "lessons": [entry(name) for name in names or lesson_names()]},
                       ensure_ascii=False, indent=2)
 
 
