@@ -22,6 +22,7 @@ from typing import Any
 
 
 from relviz.physics.orbits import FAR_FACTOR, OrbitParameterError, far_proper_time
+from relviz.teaching.placeholders import PlaceholderError, answer_value, resolve
 from relviz.teaching.questions import Question, QuestionError, Task, read_questions, read_tasks
 from relviz.resources import resource_dir
 from relviz.scene import FIELDS, Scene, SceneError, field_spec
@@ -105,6 +106,7 @@ class Step:
     caption: str = ""  # the short caption shown while presenting (the text stays in the panel)
     labels: tuple[str, ...] = ()  # what the view labels on this step (relviz.sky.named.known_names)
     asking: Asking = field(default_factory=lambda: Asking())
+    template: Step | None = None  # the step as written, its {placeholders} unresolved (None: this is it)
 
     @property
     def questions(self) -> tuple[Question, ...]:
@@ -155,9 +157,52 @@ class Lesson:
     path: Path
 
     @classmethod
-    def load(cls, path_or_name: str | Path) -> Lesson:
-        """Read and validate a lesson file, or a shipped lesson by name (its file stem)."""
-        return _LessonReader(_lesson_path(path_or_name)).read()
+    def load(cls, path_or_name: str | Path, resolve: bool = True) -> Lesson:
+        """Read and validate a lesson file, or a shipped lesson by name (its file stem); its
+        {placeholders} resolved against each step's scene unless ``resolve`` is False (the editor's
+        copy, every step its own template)."""
+        lesson = _LessonReader(_lesson_path(path_or_name)).read()
+        return resolved(lesson) if resolve else lesson
+
+
+def resolved(lesson: Lesson, language: str = "en", source: str | None = None) -> Lesson:
+    """The lesson with each step's {placeholders} replaced by its scene's numbers (in ``language``'s
+    way of writing them): the scene at the start of the step ({name@end}: at the end of its
+    animation); a numeric answer "{ring}" gets that number. Each step keeps its ``template``; an
+    error names ``source`` (default: the lesson's file)."""
+    steps = tuple(resolved_step(step.template or step, number, source or str(lesson.path), language)
+                  for number, step in enumerate(lesson.steps, start=1))
+    return dataclasses.replace(lesson, steps=steps)
+
+
+def resolved_step(step: Step, number: int, source: str, language: str = "en") -> Step:
+    """One step's texts resolved against its own scene (see :func:`resolved`); a LessonError names the
+    file, the step and the field of a placeholder the scene does not define."""
+    start = step.scene_at(0.0)
+    end = step.scene_at(step.animation.seconds) if step.animation else None
+    where = ["text"]
+
+    def text(words: str) -> str:
+        return resolve(words, start, language, end)
+
+    def answer(spec: str) -> float:
+        return answer_value(spec, start, end)
+
+    def at(field_name: str, make):
+        where[0] = field_name
+        return make()
+
+    try:
+        words = {key: at(key, lambda key=key: text(getattr(step, key))) for key in ("title", "text", "caption")}
+        teacher = at("teacher", lambda: text(step.teacher))
+        questions = tuple(at(f"question {index}", lambda q=q: q.resolved(text, answer))
+                          for index, q in enumerate(step.questions, start=1))
+        tasks = tuple(at(f"task {index}", lambda t=t: t.resolved(text))
+                      for index, t in enumerate(step.tasks, start=1))
+    except PlaceholderError as exc:
+        raise LessonError(source, str(exc), number, where[0]) from None
+    asking = dataclasses.replace(step.asking, teacher=teacher, questions=questions, tasks=tasks)
+    return dataclasses.replace(step, asking=asking, template=step, **words)
 
 
 def lesson_names() -> list[str]:
@@ -207,10 +252,12 @@ def translated(lesson: Lesson, language: str) -> Lesson:
     if not isinstance(steps, list) or len(steps) > len(lesson.steps):
         raise reader.error(f"expected at most {len(lesson.steps)} [[step]] tables, one per step", where="step")
     words = {key: reader._text(data, key) for key in ("title", "summary") if key in data}
-    new_steps = list(lesson.steps)
+    written = [step.template or step for step in lesson.steps]
     for number, (step, table) in enumerate(zip(lesson.steps, steps), start=1):
-        new_steps[number - 1] = _translated_step(reader, step, table, number)
-    return dataclasses.replace(lesson, steps=tuple(new_steps), **words)
+        written[number - 1] = _translated_step(reader, step.template or step, table, number)
+    result = dataclasses.replace(lesson, steps=tuple(written), **words)
+    unresolved = all(step.template is None for step in lesson.steps)
+    return result if unresolved else resolved(result, language, source=str(path))
 
 
 def _known_keys(reader: _LessonReader, table: Any, kind: str, number: int | None = None, where: str = "") -> None:

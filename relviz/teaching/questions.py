@@ -16,6 +16,7 @@ view). The format is in docs/lessons.md. No Qt, no GL.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 from dataclasses import dataclass
@@ -29,6 +30,7 @@ from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.optics import trace
 from relviz.physics.rays import ORIGIN_NAMES, SKY
 from relviz.scene.fields import describe
+from relviz.teaching.placeholders import PlaceholderError, answer_placeholder, check_placeholder
 from relviz.view import View
 
 QUESTION_KEYS = ("prompt", "choices", "answer", "explain", "tolerance", "unit", "predict")
@@ -100,10 +102,19 @@ class Question:
     tolerance: float = 0.0
     unit: str = ""
     predict: bool = False
+    answer_placeholder: str = ""  # a numeric answer written "{ring}": "ring", its value set per step
 
     @property
     def numeric(self) -> bool:
         return not self.choices
+
+    def resolved(self, resolve_text, answer_value) -> Question:
+        """The question with its words resolved (``resolve_text``: text → text) and a placeholder
+        answer given its number (``answer_value``: placeholder → number); as written otherwise."""
+        answer = answer_value(self.answer_placeholder) if self.answer_placeholder else self.answer
+        return dataclasses.replace(self, prompt=resolve_text(self.prompt), answer=answer,
+                                   choices=tuple(resolve_text(c) for c in self.choices),
+                                   explain=tuple(resolve_text(e) for e in self.explain))
 
     def answer_text(self, written=plain_number) -> str:
         """The right answer as the student reads it: the choice, or the number with its unit (the
@@ -150,6 +161,11 @@ class Task:
     order: int = 1  # image order (0 direct) for "image", ring k (φ∞ = kπ) for "ring"
     between: tuple[str, ...] = ()  # for "edge": the two origins it separates (any two when empty)
     tolerance: float = DEFAULT_TOLERANCE_PX
+
+    def resolved(self, resolve_text) -> Task:
+        """The task with its words resolved (``resolve_text``: text → text)."""
+        return dataclasses.replace(self, prompt=resolve_text(self.prompt), hint=resolve_text(self.hint),
+                                   explain=resolve_text(self.explain))
 
     def target(self, view: View, width: int, height: int) -> tuple[float, float] | None:
         """The pixel (x, y) an ``image``, ``bluest`` or ``reddest`` task asks for; None when that
@@ -273,10 +289,16 @@ def _question(table: dict, where: str) -> Question:
                 raise QuestionError(f"{where}.{key}", "only for a numeric question (one without choices)")
         return Question(prompt=prompt, answer=answer - 1, explain=tuple(e.strip() for e in explain),
                         choices=tuple(c.strip() for c in choices), predict=predict)
-    answer = _number(table.get("answer"))
+    placeholder = answer_placeholder(table["answer"]) if isinstance(table.get("answer"), str) else None
+    answer = math.nan if placeholder else _number(table.get("answer"))
     if answer is None:
-        raise QuestionError(f"{where}.answer", f"expected a finite number (or give choices), got "
-                                               f"{describe(table.get('answer'))}")
+        raise QuestionError(f"{where}.answer", f"expected a finite number or one placeholder such as "
+                                               f'"{{ring}}" (or give choices), got {describe(table.get("answer"))}')
+    if placeholder:
+        try:
+            check_placeholder(placeholder)
+        except PlaceholderError as exc:
+            raise QuestionError(f"{where}.answer", str(exc)) from None
     tolerance = _number(table.get("tolerance"))
     if tolerance is None or tolerance <= 0:
         raise QuestionError(f"{where}.tolerance", f"expected a positive number, got {describe(table.get('tolerance'))}")
@@ -285,7 +307,7 @@ def _question(table: dict, where: str) -> Question:
         raise QuestionError(f"{where}.unit", f"expected a string, got {describe(unit)}")
     explain = _string(table, "explain", where)
     return Question(prompt=prompt, answer=answer, explain=(explain,), tolerance=tolerance, unit=unit.strip(),
-                    predict=predict)
+                    predict=predict, answer_placeholder=placeholder or "")
 
 
 def _task(table: dict, where: str) -> Task:
