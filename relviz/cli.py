@@ -280,7 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = commands.add_parser("gui", help="open the window (what relviz does without a command)")
     p.add_argument("scene", nargs="?", help="scene to open: TOML, or a PNG that relviz wrote")
-    p.add_argument("--lesson", metavar="NAME", help="open this lesson (default: the welcome lesson)")
+    p.add_argument("--lesson", metavar="NAME",
+                   help="open this lesson: a shipped one's name or a lesson file (default: the welcome lesson)")
     p.add_argument("--step", type=_count(1000), metavar="N", help="the lesson's step, counted from 1")
     p.add_argument("--size", type=parse_size, metavar="WxH", help="window size, e.g. 1280x800")
     p.add_argument("--screenshot", metavar="PATH", type=_png_output,

@@ -7,6 +7,7 @@ import os
 import platform
 import sys
 import time
+from pathlib import Path
 
 from PySide6.QtCore import QPoint, QRect, QSize, QTimer
 from PySide6.QtGui import (
@@ -23,7 +24,7 @@ from PySide6.QtWidgets import QApplication
 
 from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
-from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, LessonError, languages, lesson_names
+from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, Lesson, LessonError, languages, lesson_names
 from relviz.outputs import atomic_file
 
 FIRST_FRAME_TIMEOUT_MS = 180_000
@@ -199,11 +200,23 @@ def frame_rate_report(window, rate: float, drawn) -> str:
             f"view: {paint:.0f} ms a frame on average, at {scale:.0%} resolution, {stars})")
 
 
+def is_lesson_path(name: str) -> bool:
+    """Whether ``--lesson`` names a file (a path or a name ending in .toml) rather than a shipped lesson."""
+    return Path(name).suffix != "" or len(Path(name).parts) > 1
+
+
 def lesson_problem(name: str, step: int | None) -> str:
-    """Why ``--lesson name --step step`` cannot be shown ("" if it can)."""
-    if name not in lesson_names():
-        return f"--lesson: no lesson {name!r}; shipped: {', '.join(lesson_names())}"
-    lesson = shipped_lesson(name)
+    """Why ``--lesson name --step step`` cannot be shown ("" if it can); ``name`` a shipped lesson
+    or a lesson file."""
+    if is_lesson_path(name):
+        try:
+            lesson = Lesson.load(Path(name))
+        except LessonError as error:
+            return f"--lesson: {error}"
+    elif name not in lesson_names():
+        return f"--lesson: no lesson {name!r}; shipped: {', '.join(lesson_names())}; or give a lesson file"
+    else:
+        lesson = shipped_lesson(name)
     if isinstance(lesson, LessonError):
         return str(lesson)
     if step is not None and not 1 <= step <= len(lesson.steps):
@@ -261,7 +274,10 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
     else:
         window.lesson_panel.ask_predictions = not (screenshot or present)  # a picture of the step as it is
         window.lesson_panel.set_language(language if language in languages() else "en")
-        window.lesson_panel.show_lesson(name, DEFAULT_STEP if step is None else step - 1)
+        if is_lesson_path(name):
+            window.open_lesson(name, DEFAULT_STEP if step is None else step - 1)
+        else:
+            window.lesson_panel.show_lesson(name, DEFAULT_STEP if step is None else step - 1)
     failures: list[str] = []
 
     def fail(message: str) -> None:

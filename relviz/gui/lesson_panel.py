@@ -37,6 +37,7 @@ from PySide6.QtWidgets import (
 )
 
 from relviz.teaching.glossary import GLOSSARY_SCHEME, glossary_term, keep_together, narration_html, term_html
+from relviz.gui.editor import user_lessons
 from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.gui.player import Player
@@ -245,6 +246,7 @@ class LessonPanel(QWidget):
 
     step_shown = Signal(str, int)  # lesson name, step index (0-based)
     step_spoken = Signal(str)  # the lesson and step shown, in words for a screen reader ("" with no lesson)
+    open_file = Signal(str)  # one of the user's lessons was chosen: the window opens its file
 
     def __init__(self, model: SceneModel, player: Player, parent=None):
         super().__init__(parent)
@@ -266,8 +268,7 @@ class LessonPanel(QWidget):
         self.language = "en"
         self._list_lessons()
         self.chooser.setPlaceholderText(self.tr("Choose a lesson"))
-        self.chooser.activated.connect(lambda index: self.show_lesson(self.names[index],
-                                                                      self.progress.resume_step(self.names[index])))
+        self.chooser.activated.connect(self._chosen)
         self.step_title = _label(name="stepTitle")
         self.text = _label(name="lessonText")
         self.text.setAlignment(Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignLeft)
@@ -352,6 +353,39 @@ class LessonPanel(QWidget):
             lesson = self._lesson(name)
             self.chooser.addItem(lesson.title if isinstance(lesson, Lesson)
                                  else self.tr("{name} (cannot be read)").format(name=name))
+        self._list_my_lessons()
+
+    def _list_my_lessons(self) -> None:
+        """The user's own lessons (relviz.gui.editor.user_lessons) under a heading "My lessons"."""
+        self.my_lessons = user_lessons()
+        if not self.my_lessons:
+            return
+        self.chooser.insertSeparator(self.chooser.count())
+        self.chooser.addItem(self.tr("My lessons"))
+        heading = self.chooser.model().item(self.chooser.count() - 1)
+        heading.setEnabled(False)
+        for path in self.my_lessons:
+            self.chooser.addItem(path.stem, str(path))
+
+    def list_lessons(self) -> None:
+        """List the lessons again (a lesson was saved in the user's folder), keeping the one shown."""
+        shown = self.chooser.currentIndex()
+        self._list_lessons()
+        self.chooser.setCurrentIndex(shown)
+
+    def _chosen(self, index: int) -> None:
+        """A lesson chosen: a shipped one where it was left, or one of the user's from its file."""
+        if index < len(self.names):
+            self.show_lesson(self.names[index], self.progress.resume_step(self.names[index]))
+        elif self.chooser.itemData(index):
+            self.open_file.emit(self.chooser.itemData(index))
+
+    def show_lesson_file(self, lesson: Lesson, step_index: int = 0) -> None:
+        """Show a lesson read from a file (relviz.teaching.lessons.Lesson.load), as a shipped one."""
+        self.lesson = lesson
+        self.chooser.setCurrentIndex(self.chooser.findData(str(lesson.path)))
+        self.chooser.setToolTip(f"<b>{html.escape(lesson.title)}</b><br>{html.escape(lesson.summary)}")
+        self.show_step(min(step_index, len(lesson.steps) - 1))
 
     def _lesson(self, name: str) -> Lesson | LessonError:
         """A shipped lesson in the panel's language (English where it has no translation)."""
@@ -365,8 +399,10 @@ class LessonPanel(QWidget):
         in the language of the translator installed: relviz.gui.i18n)."""
         self.language = language
         self._list_lessons()
-        if self.lesson is not None:
+        if self.lesson is not None and self.lesson.path == getattr(shipped_lesson(self.lesson.name), "path", None):
             self.show_lesson(self.lesson.name, self.step_index)
+        elif self.lesson is not None:  # a lesson from a file: read again, in the new language
+            self.open_file.emit(str(self.lesson.path))
 
     def _button(self, text: str, name: str, slot) -> QPushButton:
         button = QPushButton(text)

@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
 
 from relviz import __version__
 from relviz.teaching.glossary import keep_together
+from relviz.gui.editor import EditorPanel
 from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects, effect_name
 from relviz.gui.i18n import number, translate
 from relviz.gui.lesson_panel import LessonPanel
@@ -53,6 +54,7 @@ from relviz.sky.labels import view_labels
 from relviz.render.panel import DEFAULT_COLUMNS, compared_effect, effect_panel
 from relviz.render.png import read_png_scene, write_png
 from relviz.scene import EFFECT_ORDER, Scene, SceneError
+from relviz.teaching.lessons import Lesson, LessonError, translated
 
 MESSAGE_MS = 10000
 FRAME_RATE_WINDOW_S = 2.0
@@ -129,6 +131,18 @@ def keys_help() -> str:
 def read_scene(path: str | Path) -> Scene:
     """A scene from a TOML file or from a PNG that relviz wrote."""
     return read_png_scene(path) if Path(path).suffix.lower() == ".png" else Scene.from_toml(path)
+
+
+def is_lesson_file(path: str | Path) -> bool:
+    """Whether a file reads as a lesson (TOML with [[step]] tables) rather than a scene."""
+    from relviz.scene import io as scene_io
+
+    if Path(path).suffix.lower() != ".toml":
+        return False
+    try:
+        return "step" in scene_io.parse_toml(scene_io.read_text(path))
+    except SceneError:
+        return False
 
 
 class FrameRate:
@@ -384,6 +398,11 @@ class MainWindow(QMainWindow):
         self.last_effect_on: str | None = None  # the effect switched on last: what D compares
         self.notes = PresenterNotes(self)
         self.arrange_docks(wide=False)
+        self.editor_panel = EditorPanel(self)
+        self.editor_dock = _dock("Editor", self.tr("Write a lesson"), self.editor_panel, self, scrolling=True)
+        self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.editor_dock)
+        self.editor_dock.hide()
+        self.setAcceptDrops(True)  # a lesson file dropped on the window opens
 
         self.message = QLabel()
         self.message.setObjectName("statusError")
@@ -401,7 +420,8 @@ class MainWindow(QMainWindow):
         self._build_menus()
 
         self.viewport.ray_probed.connect(self._show_ray)
-        self.viewport.clicked.connect(self.lesson_panel.judge_click)
+        self.viewport.clicked.connect(self._view_clicked)
+        self.lesson_panel.open_file.connect(self.open_lesson)
         self.viewport.frame_drawn.connect(self._show_frame)
         self.viewport.gl_failed.connect(self.show_message)
         self.viewport.gl_notice.connect(self.show_message)
@@ -473,6 +493,7 @@ class MainWindow(QMainWindow):
             self._panels_before = {name: dock.isVisible() for name, dock in self.docks.items()}
             for dock in self.docks.values():
                 dock.hide()
+            self.editor_dock.hide()
         else:
             for name, dock in self.docks.items():
                 dock.setVisible((self._panels_before or {}).get(name, True))
@@ -642,6 +663,7 @@ class MainWindow(QMainWindow):
         file_menu = self.menuBar().addMenu(self.tr("&File"))
         file_menu.setObjectName("fileMenu")
         file_actions = ((self.tr("&Open scene (TOML or PNG)..."), QKeySequence.StandardKey.Open, self._ask_open),
+                        (self.tr("Open &lesson..."), "Ctrl+Shift+O", self._ask_open_lesson),
                         (self.tr("&Save scene..."), QKeySequence.StandardKey.Save, self._ask_save),
                         (self.tr("&Export view (PNG)..."), "Ctrl+E", self._ask_export_view),
                         (self.tr("Export effect &panel (PNG)..."), "Ctrl+Shift+E", self._ask_export_panel))
@@ -679,6 +701,13 @@ class MainWindow(QMainWindow):
         notes.triggered.connect(self.show_notes)
         self.addAction(notes)
         view_menu.addAction(notes)
+        self.editor_action = self.editor_dock.toggleViewAction()
+        self.editor_action.setText(self.tr("&Write a lesson (record steps from the view)"))
+        self.editor_action.setShortcut(QKeySequence("Ctrl+Shift+L"))
+        view_menu.addAction(self.editor_action)
+        self.addAction(self.editor_panel.add_action)  # its key works wherever the focus is
+        self.editor_dock.visibilityChanged.connect(self.editor_panel.add_action.setEnabled)
+        self.editor_panel.add_action.setEnabled(False)
         self.present_action = QAction(self.tr("&Present (view full screen, caption)"), self, checkable=True)
         self.present_action.setShortcut(QKeySequence("F5"))
         self.present_action.toggled.connect(self.set_presenting)
@@ -734,6 +763,47 @@ class MainWindow(QMainWindow):
         self.show_message(self.tr("Opened {path}").format(path=path), error=False)
         return True
 
+    def open_lesson(self, path: str | Path, step_index: int = 0) -> bool:
+        """Show a lesson file (any folder) in the lesson panel, in the panel's language where a
+        translation lies beside it; on any refusal say why in one line naming the file, the step and
+        the field, and keep the lesson shown."""
+        try:
+            lesson = Lesson.load(Path(path))
+            if self.lesson_panel.language != "en":
+                lesson = translated(lesson, self.lesson_panel.language)
+            self.player.pause()
+            self.lesson_panel.show_lesson_file(lesson, step_index)
+        except LessonError as error:
+            self.show_message(str(error))
+            return False
+        except Exception as error:  # the last line of defence: no file takes the window down
+            self.show_message(self.tr("{path}: cannot open: {error}").format(path=path, error=one_line(error)))
+            return False
+        self.show_message(self.tr("Opened {path}").format(path=path), error=False)
+        return True
+
+    def _view_clicked(self, x: float, y: float, width: int, height: int) -> None:
+        """A click on the view: the lesson editor's pick while it waits for one, else a find-it answer."""
+        if self.editor_panel.picking:
+            self.editor_panel.picked(x, y, width, height)
+        else:
+            self.lesson_panel.judge_click(x, y, width, height)
+
+    def dragEnterEvent(self, event) -> None:
+        if any(url.isLocalFile() for url in event.mimeData().urls()):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        """A file dropped on the window: a lesson (a TOML file with steps) or a scene (TOML or PNG)."""
+        paths = [url.toLocalFile() for url in event.mimeData().urls() if url.isLocalFile()]
+        if paths:
+            event.acceptProposedAction()
+            self.open_dropped(paths[0])
+
+    def open_dropped(self, path: str | Path) -> bool:
+        """Open a dropped file: a lesson where it has [[step]] tables, else a scene."""
+        return self.open_lesson(path) if is_lesson_file(path) else self.open_scene(path)
+
     def save_scene(self, path: str | Path) -> None:
         self.model.scene.write_toml(path)
         self.show_message(self.tr("Saved the scene to {path}").format(path=path), error=False)
@@ -763,6 +833,11 @@ class MainWindow(QMainWindow):
                                               self.tr("Scenes (*.toml *.png);;All files (*)"))
         if path:
             self.open_scene(path)
+
+    def _ask_open_lesson(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("Open lesson"), "", self.tr("Lessons (*.toml);;All files (*)"))
+        if path:
+            self.open_lesson(path)
 
     def _ask_save(self) -> None:
         path, _ = QFileDialog.getSaveFileName(self, self.tr("Save scene"), "scene.toml", self.tr("Scenes (*.toml)"))

@@ -191,13 +191,13 @@ def languages() -> list[str]:
 
 def translated(lesson: Lesson, language: str) -> Lesson:
     """The lesson with its words (titles, summary, captions, narration, teacher notes, questions' prompts,
-    choices and explanations, tasks' prompts, hints and explanations) from lessons/<language>/<name>.toml,
-    matched by position; whatever that file leaves out stays in English, and without such a file the
+    choices and explanations, tasks' prompts, hints and explanations) from <language>/<name>.toml beside
+    the lesson's own file (lessons/fr/ for the shipped ones), matched by position; whatever that file leaves out stays in English, and without such a file the
     lesson is returned as it is. Scenes, answers and numbers' values are never translated."""
     if language not in languages():
         raise LessonError(lesson.name, f"no lessons in {language!r}; there are: {', '.join(languages())}",
                           field="language")
-    path = resource_dir("lessons") / language / f"{lesson.name}.toml"
+    path = lesson.path.parent / language / f"{lesson.name}.toml"  # beside the lesson's own file
     if language == "en" or not path.is_file():
         return lesson
     reader = _LessonReader(path)
