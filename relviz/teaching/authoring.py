@@ -104,7 +104,8 @@ class Draft:
 
     def lesson(self, path: str | Path) -> Lesson:
         """The lesson this draft saves to ``path``, read back and validated as the window reads any
-        lesson file; a LessonError naming ``path``, the step and the field when it is not valid."""
+        lesson file (every placeholder resolved against its step's scene); a LessonError naming ``path``,
+        the step and the field when it is not valid."""
         path = Path(path)
         with tempfile.TemporaryDirectory() as folder:
             trial = Path(folder) / path.name
@@ -126,7 +127,8 @@ class Draft:
 
     @classmethod
     def from_lesson(cls, lesson: Lesson) -> Draft:
-        """A draft of an existing lesson, to edit it: every step with its scene, words, questions and tasks."""
+        """A draft of an existing lesson, to edit it: every step with its scene, words (their
+        {placeholders} as written), questions and tasks."""
         return cls(title=lesson.title, summary=lesson.summary,
                    steps=tuple(_draft_step(step) for step in lesson.steps))
 
@@ -148,7 +150,8 @@ def question_table(question: Question) -> Table:
     """A read question as the table that reads back to it."""
     table: dict[str, Any] = {"prompt": question.prompt}
     if question.numeric:
-        table.update(answer=question.answer, tolerance=question.tolerance)
+        answer = f"{{{question.answer_placeholder}}}" if question.answer_placeholder else question.answer
+        table.update(answer=answer, tolerance=question.tolerance)
         if question.unit:
             table["unit"] = question.unit
         table["explain"] = question.explain[0]
@@ -180,10 +183,12 @@ def animation_table(animation: Animation) -> Table:
 
 
 def _draft_step(step: Step) -> DraftStep:
-    return DraftStep(scene=step.scene, title=step.title, text=step.text, caption=step.caption,
-                     teacher=step.teacher, labels=step.labels,
-                     questions=tuple(question_table(question) for question in step.questions),
-                     tasks=tuple(task_table(task) for task in step.tasks),
+    """A read step as written: its {placeholders} kept (its template), its scene and animation."""
+    written = step.template or step
+    return DraftStep(scene=step.scene, title=written.title, text=written.text, caption=written.caption,
+                     teacher=written.teacher, labels=step.labels,
+                     questions=tuple(question_table(question) for question in written.questions),
+                     tasks=tuple(task_table(task) for task in written.tasks),
                      animation=None if step.animation is None else animation_table(step.animation))
 
 

@@ -9,6 +9,7 @@ import pytest
 from relviz.scene import Scene
 from relviz.teaching.authoring import Draft, LessonEditor, file_name, my_lessons, my_lessons_folder
 from relviz.teaching.lessons import LessonError, lesson_names, load_lesson
+from relviz.teaching.placeholders import value
 from relviz.teaching.questions import QuestionError
 
 HIP_SIRIUS = 32349
@@ -33,6 +34,22 @@ def test_every_shipped_lesson_comes_back_from_its_draft(name, tmp_path):
     saved = Draft.from_lesson(lesson).save(tmp_path / f"{name}.toml")
     same_steps(saved, lesson)
     same_steps(load_lesson(str(tmp_path / f"{name}.toml")), lesson)
+    assert Draft.from_lesson(saved) == Draft.from_lesson(lesson)  # the words as written, placeholders kept
+
+
+def test_placeholders_are_saved_as_written_and_resolved_on_loading(tmp_path):
+    editor = written_lesson()
+    editor.set_words(0, text="The silhouette is {silhouette} across.")
+    editor.add_question(0, {"prompt": "How far is the ring?", "answer": "{ring}", "tolerance": 0.2, "unit": "°",
+                            "explain": "At {ring}."})
+    lesson = editor.draft.save(tmp_path / "p.toml")
+    text = (tmp_path / "p.toml").read_text(encoding="utf-8")
+    assert 'text = "The silhouette is {silhouette} across."' in text and 'answer = "{ring}"' in text
+    question = lesson.steps[0].questions[0]
+    assert "{" not in lesson.steps[0].text and "{" not in question.explain[0]
+    assert question.answer == round(value("ring", lesson.steps[0].scene), 1)
+    words = [(step.title, step.text, step.questions) for step in Draft.from_lesson(lesson).steps]
+    assert words == [(step.title, step.text, step.questions) for step in editor.draft.steps]
 
 
 def recorded_scenes() -> list[Scene]:
