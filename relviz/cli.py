@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import signal
@@ -143,29 +144,69 @@ def _panel(args) -> int:
 
 
 def _lessons(args) -> int:
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
     from relviz.teaching.lessons import lesson_names, load_lesson
 
+    language = _reader_language(args.language)
     if args.json:
         from relviz.teaching.worksheet import lessons_json
-        print(lessons_json(args.language))
+        print(lessons_json(language))
         return 0
     for name in lesson_names():
-        lesson = load_lesson(name)
-        print(f"{name}  ({len(lesson.steps)} steps)  {lesson.title}\n    {lesson.summary}")
+        lesson = load_lesson(name, language)
+        steps = translate("CommandLine", QT_TRANSLATE_NOOP("CommandLine", "{count} steps"), language)
+        steps = steps.format(count=len(lesson.steps))
+        print(f"{name}  ({steps})  {lesson.title}\n    {lesson.summary}")
     return 0
 
 
-def _worksheet(args) -> int:
+def _reader_language(given: str | None) -> str:
+    """The language the command speaks: ``--language`` where given (refused with the list of
+    languages relviz speaks where it has none), else the system's (LANGUAGE, LC_ALL, LANG)."""
+    from relviz.i18n import checked_language, system_language
+    from relviz.teaching.lessons import languages
+
+    return system_language(available=languages()) if given is None else checked_language(given, languages())
+
+
+def shipped_or_file(name: str, language: str = "en") -> str:
+    """A lesson argument: a shipped lesson's name, a unique start of one ("02" → "02_light_bending"),
+    or a lesson file (a name with a suffix or a folder); otherwise a ValueError listing the names."""
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
     from relviz.teaching.lessons import lesson_names
+
+    names = lesson_names()
+    if name in names or Path(name).suffix or len(Path(name).parts) > 1:
+        return name
+    starting = [shipped for shipped in names if shipped.startswith(name)]
+    if len(starting) == 1:
+        return starting[0]
+    words = (QT_TRANSLATE_NOOP("CommandLine", "{name}: names several lessons: {names}") if starting else
+             QT_TRANSLATE_NOOP("CommandLine", "{name}: no such lesson; the lessons: {names}"))
+    raise ValueError(translate("CommandLine", words, language).format(name=name, names=", ".join(starting or names)))
+
+
+def _worksheet(args) -> int:
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
     from relviz.render.gl import render_scenes
+    from relviz.teaching.lessons import lesson_names
     from relviz.teaching.worksheet import write_worksheet
 
-    if args.name not in lesson_names():
-        _check_readable_file(args.name)
-    path = write_worksheet(args.name, args.output, lambda scenes: render_scenes(scenes, args.size),
-                           answers=args.answers, language=args.language)
+    language = _reader_language(args.language)
+    name = shipped_or_file(args.name, language)
+    if name not in lesson_names():
+        _check_readable_file(name)
+    light = None
+    if args.light:
+        from relviz.render.printed import light_picture
+
+        light = functools.partial(light_picture, language=language)
+    path = write_worksheet(name, args.output, lambda scenes: render_scenes(scenes, args.size),
+                           answers=args.answers, language=language, light=light)
     args.written = True
-    print(f"wrote {path}{' (with answers)' if args.answers else ''}")
+    wrote = (QT_TRANSLATE_NOOP("CommandLine", "wrote {path} (with answers)") if args.answers else
+             QT_TRANSLATE_NOOP("CommandLine", "wrote {path}"))
+    print(translate("CommandLine", wrote, language).format(path=path))
     return 0
 
 
@@ -314,14 +355,18 @@ def build_parser() -> argparse.ArgumentParser:
     p = commands.add_parser("lessons", help="list the shipped lessons")
     p.add_argument("--json", action="store_true",
                    help="every lesson with its steps: title, text, teacher note, questions and tasks")
-    p.add_argument("--language", default="en", metavar="LANG", help="the lessons' language (en, fr; default en)")
+    p.add_argument("--language", metavar="LANG",
+                   help="the lessons' language: en, fr (default: the system's language where relviz has it, else en)")
     p.set_defaults(run=_lessons)
 
     p = commands.add_parser("worksheet", help="a printable HTML worksheet of a lesson (one picture per step)")
-    p.add_argument("name", help="a shipped lesson's name (see relviz lessons) or a lesson file")
+    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), or a lesson file")
     p.add_argument("-o", "--output", required=True, metavar="SHEET.html", help="HTML file to write")
     p.add_argument("--answers", action="store_true", help="the teacher's copy: answers, explanations, notes")
-    p.add_argument("--language", default="en", metavar="LANG", help="the lesson's language (en, fr; default en)")
+    p.add_argument("--language", metavar="LANG",
+                   help="the sheet's language: en, fr (default: the system's language where relviz has it, else en)")
+    p.add_argument("--light", action="store_true",
+                   help="pictures that save ink for print: light sky, hatched silhouette, labels in dark ink")
     p.add_argument("--size", type=parse_size, default=(480, 360), metavar="WxH", help="size of each picture")
     p.set_defaults(run=_worksheet)
 

@@ -168,7 +168,7 @@ def test_a_right_reference_passes(reference):
 # -- the layers of the page's diagram: an import may only go to its own layer or one below ------
 
 LAYERS = [
-    {"physics", "sky.catalog", "colour", "resources", "outputs", "fonts", "quadrature", "__init__"},
+    {"physics", "sky.catalog", "colour", "resources", "outputs", "fonts", "quadrature", "i18n", "__init__"},
     {"scene"},
     {"view", "probe", "sky.named", "teaching"},
     {"render", "sky.labels"},

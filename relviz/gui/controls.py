@@ -28,7 +28,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from relviz.gui.i18n import number, translate
+from relviz.gui.i18n import number, refusal_text, translate
 from relviz.gui.model import SceneModel
 from relviz.scene import FIELDS, FieldSpec, SceneError
 
@@ -224,7 +224,7 @@ class FieldControl(QWidget):
         try:
             self.model.update({self.key: value, **self.resets})
         except SceneError as error:
-            self.show_error(str(error))
+            self.show_error(refusal_text(error))
             self.show_value(self.model.get(self.key))
             return False
         self.clear_error()
@@ -303,16 +303,11 @@ class NumberControl(FieldControl):
         self.line_edit.editingFinished.connect(self._submit_text)
 
     def _submit_text(self) -> None:
-        if self.line_edit.text() != format_value(self.model.get(self.key)):
-            self.submit(typed_number(self.line_edit.text()))
-
-    def submit(self, value: Any) -> bool:
-        accepted = super().submit(value)
-        if not accepted and isinstance(value, str):
-            self.line_edit.setText(value)  # keep what was typed, to correct it
+        typed = self.line_edit.text()
+        if typed != format_value(self.model.get(self.key)) and not self.submit(typed_number(typed)):
+            self.line_edit.setText(typed)  # keep what was typed, as typed ("1,5" in French), to correct it
             self.line_edit.setProperty("refused", True)
             self.line_edit.style().polish(self.line_edit)
-        return accepted
 
     def clear_error(self) -> None:
         super().clear_error()

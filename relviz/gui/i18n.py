@@ -119,12 +119,29 @@ def number(value: float, spec: str) -> str:
     return with_decimal_sign(format(value, spec))
 
 
+def refusal_text(error) -> str:
+    """A scene's refusal (relviz.scene.SceneError) as the window shows it: in the window's language,
+    through the one catalogue (relviz.i18n.refusal), the file it came from first where it names one."""
+    from relviz.i18n import refusal
+
+    text = refusal(error.field, error.message, QLocale().name().split("_")[0])
+    return f"{error.source}: {text}" if getattr(error, "source", None) else text
+
+
 def update_sources() -> None:
     """Gather the window's strings into every translations/relviz_<lang>.ts (pyside6-lupdate keeps
     what is translated and marks what vanished as obsolete)."""
-    sources = sorted(str(path) for path in Path(__file__).resolve().parent.glob("*.py"))
     for ts in sorted(TRANSLATIONS.glob("relviz_*.ts")):
-        subprocess.run([qt_tool("lupdate"), *sources, "-ts", str(ts)], check=True)
+        subprocess.run([qt_tool("lupdate"), *translated_sources(), "-ts", str(ts)], check=True)
+
+
+def translated_sources() -> list[str]:
+    """The modules whose words the .ts holds: the window's, and every other one that speaks through
+    the one catalogue (relviz.i18n: the worksheet, the command line, the scene's refusals)."""
+    package = Path(__file__).resolve().parent.parent
+    window = set(Path(__file__).resolve().parent.glob("*.py"))
+    speaking = {path for path in package.rglob("*.py") if "from relviz.i18n import" in path.read_text(encoding="utf-8")}
+    return sorted(str(path) for path in window | speaking)
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ from PySide6.QtWidgets import (
 from relviz import __version__
 from relviz.teaching.glossary import keep_together
 from relviz.gui.effects_panel import EFFECT_NAMES, EffectsPanel, active_effects, effect_name
-from relviz.gui.i18n import number, translate
+from relviz.gui.i18n import number, refusal_text, translate
 from relviz.gui.lesson_panel import LessonPanel
 from relviz.gui.model import SceneModel, one_line
 from relviz.gui.observer_panel import CameraPanel, ObserverPanel
@@ -406,7 +406,7 @@ class MainWindow(QMainWindow):
         self.viewport.gl_failed.connect(self.show_message)
         self.viewport.gl_notice.connect(self.show_message)
         self.viewport.draw_failed.connect(self.show_message)
-        self.model.refused.connect(lambda error: self.show_message(str(error)))
+        self.model.refused.connect(lambda error: self.show_message(refusal_text(error)))
         self.model.changed.connect(self._on_model_changed)
         self.lesson_panel.step_shown.connect(lambda _name, _index: self._on_step_shown())
         self.lesson_panel.step_spoken.connect(self.viewport.set_step_words)  # the view's screen-reader description

@@ -8,6 +8,8 @@ import math
 import numbers
 from typing import Any
 
+from relviz.i18n import QT_TRANSLATE_NOOP
+
 
 class SceneError(ValueError):
     """An invalid scene; ``field`` is the dotted key at fault ("" for a whole document)."""
@@ -22,6 +24,25 @@ class SceneError(ValueError):
         """The same error, naming the file (or other document) it came from."""
         return SceneError(self.field, self.message, source)
 
+
+REFUSALS = (  # the refusals a person meets in the window, as templates the catalogue translates (relviz.i18n.refusal)
+    QT_TRANSLATE_NOOP("SceneError", "must be in {allowed} (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must be a finite number (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "expected a number, got {value}"),
+    QT_TRANSLATE_NOOP("SceneError", "expected an integer, got {value}"),
+    QT_TRANSLATE_NOOP("SceneError", "expected true or false, got {value}"),
+    QT_TRANSLATE_NOOP("SceneError", "{value} is not one of {allowed}"),
+    # relviz.physics.orbits's refusals of an observer, which the scene passes on
+    QT_TRANSLATE_NOOP("SceneError", "a static observer needs r > {horizon}: nothing stays at rest on or inside "
+                                    "the horizon (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must be > 2: nothing can be at rest on or inside the horizon (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "circular orbits need r > 3 (timelike only outside the photon sphere; "
+                                    "stable for r ≥ 6) (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must be > 3: no orbit from infinity turns at r ≤ 3 (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must lie in (0, 1) (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must satisfy 0 ≤ v < 1 (got {value})"),
+    QT_TRANSLATE_NOOP("SceneError", "must be > 0 (got {value})"),
+)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -14,32 +14,19 @@ import base64
 import html
 import io
 import json
+import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
+from relviz.i18n import QT_TRANSLATE_NOOP, colon, translate, with_decimal_sign
 from relviz.teaching.glossary import keep_together
 from relviz.teaching.lessons import Lesson, Step, lesson_names, load_lesson, translated
 from relviz.outputs import atomic_file, check_output
-from relviz.teaching.questions import Question, Task
+from relviz.teaching.questions import Question, Task, plain_number
 from relviz.scene import Scene
-
-WORDS = {  # the worksheet's own words, by language (a lesson's words come from its translation)
-    "en": {"predict": " (predict before you look)", "answer": "Answer", "right": "right", "wrong": "wrong",
-           "find": "Find it", "mark": "Mark it on the picture (in the window, click it: relviz judges the click).",
-           "hint": "Hint", "before": "before the step's switches: predict first", "view": "the step's view",
-           "step": "Step", "teacher": "Teacher note", "answers": "teacher's copy, with answers",
-           "sheet": "worksheet", "name": "Name", "date": "Date", "decimal": ".", "colon": ":"},
-    "fr": {"predict": " (prédisez avant de regarder)", "answer": "Réponse", "right": "juste", "wrong": "faux",
-           "find": "À trouver", "mark": "Marquez-le sur l'image (dans la fenêtre, cliquez dessus\u00a0: relviz juge le clic).",
-           "hint": "Indice", "before": "avant les changements de l'étape\u00a0: prédisez d'abord", "view": "la vue de l'étape",
-           "step": "Étape", "teacher": "Note pour l'enseignant", "answers": "exemplaire de l'enseignant, avec les réponses",
-           "sheet": "fiche d'exercices", "name": "Nom", "date": "Date", "decimal": ",", "colon": "\u00a0:"},
-}
-FIND_WORDS = {"image": "a star's image", "ring": "a ring", "edge": "an edge", "bluest": "the bluest light",
-              "reddest": "the reddest light"}
-
+from relviz.sky.named import RING, SILHOUETTE, sky_objects
 
 def question_dict(question: Question) -> dict:
     """A question for JSON: its prompt, kind, choices, answer (a choice's number from 1, or the
@@ -89,21 +76,50 @@ def lessons_json(language: str = "en") -> str:
 
 # -- the worksheet ------------------------------------------------------------------------
 
+WORDS = {  # the worksheet's own words, translated through relviz/gui/translations (relviz.i18n)
+    "predict": QT_TRANSLATE_NOOP("Worksheet", "(predict before you look)"),
+    "why": QT_TRANSLATE_NOOP("Worksheet", "Why do you think so?"),
+    "working": QT_TRANSLATE_NOOP("Worksheet", "How did you find it?"),
+    "answer": QT_TRANSLATE_NOOP("Worksheet", "Answer"),
+    "right": QT_TRANSLATE_NOOP("Worksheet", "right"),
+    "wrong": QT_TRANSLATE_NOOP("Worksheet", "wrong"),
+    "find": QT_TRANSLATE_NOOP("Worksheet", "Find it"),
+    "mark": QT_TRANSLATE_NOOP("Worksheet", "Mark it on the picture above (in the window, click it: relviz judges the click)."),
+    "hint": QT_TRANSLATE_NOOP("Worksheet", "Hint"),
+    "before": QT_TRANSLATE_NOOP("Worksheet", "before the step's switches: predict first"),
+    "then": QT_TRANSLATE_NOOP("Worksheet", "Now look: the step's view, once you have answered"),
+    "view": QT_TRANSLATE_NOOP("Worksheet", "the step's view"),
+    "step": QT_TRANSLATE_NOOP("Worksheet", "Step"),
+    "teacher": QT_TRANSLATE_NOOP("Worksheet", "Teacher note"),
+    "answers": QT_TRANSLATE_NOOP("Worksheet", "teacher's copy, with answers"),
+    "sheet": QT_TRANSLATE_NOOP("Worksheet", "worksheet"),
+    "name": QT_TRANSLATE_NOOP("Worksheet", "Name"),
+    "date": QT_TRANSLATE_NOOP("Worksheet", "Date"),
+}
+CHARACTERS_PER_LINE = 70  # of handwriting across the page's width, about
+MIN_LINES, MAX_LINES = 2, 8
+
+
+def words(language: str) -> dict[str, str]:
+    """The worksheet's words in ``language`` (English where the catalogue has none), and its colon."""
+    return {key: translate("Worksheet", text, language) for key, text in WORDS.items()} | {"colon": colon(language)}
+
+
 STYLE = """
 body { font-family: "DejaVu Serif", Georgia, serif; max-width: 46em; margin: 2em auto; line-height: 1.4; }
 h1 { font-size: 1.6em; } h2 { font-size: 1.25em; margin-top: 1.5em; }
-figure { margin: 0.5em 0; } figure img { width: 100%; max-width: 480px; display: block; }
+figure { margin: 0.5em 0; } figure img { width: 100%; max-width: 480px; display: block; border: 1px solid #999; }
 figcaption { font-size: 0.85em; color: #444; }
 .question, .task { margin: 0.8em 0; } .prompt { font-weight: bold; }
-.answer-space { border-bottom: 1px solid #888; height: 2.2em; margin: 0.3em 0; }
+.lines { margin: 0.3em 0 0.6em; } .line { border-bottom: 1px solid #888; height: 2em; }
+.number-answer { margin: 0.4em 0; }
 ol.choices { list-style: upper-alpha; } .box { display: inline-block; width: 0.9em; height: 0.9em;
   border: 1px solid #333; margin-right: 0.4em; vertical-align: middle; }
 .teacher, .answer { background: #eef4ff; border-left: 3px solid #36c; padding: 0.3em 0.6em; }
 .nobreak { white-space: nowrap; }
 @media print {
   body { margin: 0; max-width: none; font-size: 11pt; }
-  section.step { break-inside: avoid; page-break-inside: avoid; }
-  section.step + section.step { break-before: auto; }
+  figure, .question, .task { break-inside: avoid; page-break-inside: avoid; }
   .teacher, .answer { background: none; border-left: 2px solid #000; }
   a { color: inherit; text-decoration: none; }
 }
@@ -123,26 +139,47 @@ def picture_data_url(image: np.ndarray) -> str:
     return "data:image/jpeg;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
 
 
-def pictured_scene(step: Step, answers: bool) -> Scene:
-    """The scene a step's picture shows: before the step's switches while a predict question waits
-    (the student's copy), else the step's own scene at the start of its animation."""
+def pictured_scenes(step: Step, answers: bool) -> list[Scene]:
+    """The scenes a step's pictures show: while a predict question waits (the student's copy) the
+    scene before the step's switches, for the prediction, then the step's own scene, for the rest
+    (its text, its other questions, its find-it tasks); else the step's own scene alone, at the start
+    of its animation."""
     if step.predicting() and not answers:
-        return step.asking.before
-    return step.scene_at(0.0)
+        return [step.asking.before, step.scene_at(0.0)]
+    return [step.scene_at(0.0)]
 
 
-def _question_html(number: int, question: Question, answers: bool, words: dict[str, str]) -> str:
+def writing_lines(answer_text: str) -> int:
+    """The lines of room to write an answer of that length (the model answer: its explanation), in
+    MIN_LINES … MAX_LINES."""
+    return min(MAX_LINES, max(MIN_LINES, math.ceil(len(answer_text) / CHARACTERS_PER_LINE)))
+
+
+def _lines(count: int, label: str) -> str:
+    return (f'<div class="lines" data-lines="{count}"><p>{label}</p>'
+            + '<div class="line"></div>' * count + "</div>")
+
+
+def _number(value: float, language: str) -> str:
+    return with_decimal_sign(plain_number(value), language)
+
+
+def _question_html(number: int, question: Question, answers: bool, words: dict[str, str], language: str) -> str:
     parts = [f'<div class="question"><p class="prompt">{number}. {_text(question.prompt)}'
-             f'{words["predict"] if question.predict else ""}</p>']
+             f'{" " + words["predict"] if question.predict else ""}</p>']
     if question.numeric:
         unit = f" {_text(question.unit)}" if question.unit else ""
-        parts.append(f'<div class="answer-space"></div><p>{words["answer"]}{words["colon"]}{unit and " ______" + unit}</p>')
+        parts.append(f'<p class="number-answer">{words["answer"]}{words["colon"]} ____________{unit}</p>')
+        if not answers:
+            parts.append(_lines(writing_lines(question.explain[0]), words["working"]))
     else:
         items = "".join(f'<li><span class="box"></span>{_text(choice)}</li>' for choice in question.choices)
         parts.append(f'<ol class="choices">{items}</ol>')
+        if not answers:
+            parts.append(_lines(writing_lines(question.explain[question.answer]), words["why"]))
     if answers:
         if question.numeric:
-            answer = question.answer_text().replace(".", words["decimal"])  # numbers as a person there reads them
+            answer = question.answer_text(lambda value: _number(value, language))
             parts.append(f'<p class="answer">{words["answer"]}{words["colon"]} {_text(answer)}. '
                          f'{_text(question.explain[0])}</p>')
         else:
@@ -162,51 +199,82 @@ def _task_html(number: int, task: Task, answers: bool, words: dict[str, str]) ->
     return "".join(parts) + "</div>"
 
 
-def worksheet_html(lesson: Lesson, answers: bool, render: Callable[[Sequence[Scene]], list[np.ndarray]],
-                   language: str = "en") -> str:
-    """The worksheet as one HTML page; ``render`` turns the steps' scenes into images."""
-    words = WORDS.get(language, WORDS["en"])
-    images = render([pictured_scene(step, answers) for step in lesson.steps])
+def _figure(image: np.ndarray, number: int, step: Step, caption: str, words: dict[str, str]) -> str:
+    alt = f'{words["step"]} {number}{words["colon"]} {step.title} ({caption})'
+    return (f'<figure><img src="{picture_data_url(image)}" alt="{html.escape(alt)}">'
+            f'<figcaption>{_text(caption)}</figcaption></figure>')
+
+
+Render = Callable[[Sequence[Scene]], list[np.ndarray]]
+Lighten = Callable[[np.ndarray, Scene, Sequence[str]], np.ndarray]
+
+
+def worksheet_html(lesson: Lesson, answers: bool, render: Render, language: str = "en",
+                   light: Lighten | None = None) -> str:
+    """The worksheet as one HTML page; ``render`` turns the steps' scenes into images, and ``light``
+    (where given) redraws each for print with the names it labels (relviz.render.printed.light_picture)."""
+    said = words(language)
+    scenes = [pictured_scenes(step, answers) for step in lesson.steps]
+    images = iter(render([scene for step_scenes in scenes for scene in step_scenes]))
     sections = []
     question_number = task_number = 0
-    for number, (step, image) in enumerate(zip(lesson.steps, images), start=1):
-        waiting = step.predicting() and not answers
-        caption = words["before"] if waiting else words["view"]
-        body = [f'<section class="step"><h2>{words["step"]} {number}{words["colon"]} {_text(step.title)}</h2>',
-                f'<figure><img src="{picture_data_url(image)}" alt="{words["step"]} {number}{words["colon"]} {html.escape(step.title)}">'
-                f'<figcaption>{caption}</figcaption></figure>']
-        # a prediction is asked before the text that gives it away (in the student's copy)
+    for number, (step, step_scenes) in enumerate(zip(lesson.steps, scenes), start=1):
+        pictures = [next(images) for _ in step_scenes]
+        if light:
+            pictures = [light(image, scene, printed_labels(step, answers))
+                        for image, scene in zip(pictures, step_scenes)]
+        body = [f'<section class="step"><h2>{said["step"]} {number}{said["colon"]} {_text(step.title)}</h2>']
+        waiting = len(pictures) == 2
         predictions = [question for question in step.questions if question.predict and waiting]
-        for question in predictions:
-            question_number += 1
-            body.append(_question_html(question_number, question, answers, words))
-        body.append(f"<p>{_text(step.text)}</p>")
+        if waiting:  # the prediction, with room for it, before the view and the text that give it away
+            body.append(_figure(pictures[0], number, step, said["before"], said))
+            for question in predictions:
+                question_number += 1
+                body.append(_question_html(question_number, question, answers, said, language))
+        body.append(_figure(pictures[-1], number, step, said["then"] if waiting else said["view"], said))
+        body.append(f'<p class="narration">{_text(step.text)}</p>')
         for question in step.questions:
             if question not in predictions:
                 question_number += 1
-                body.append(_question_html(question_number, question, answers, words))
+                body.append(_question_html(question_number, question, answers, said, language))
         for task in step.tasks:
             task_number += 1
-            body.append(_task_html(task_number, task, answers, words))
+            body.append(_task_html(task_number, task, answers, said))
         if answers and step.teacher:
-            body.append(f'<p class="teacher">{words["teacher"]}{words["colon"]} {_text(step.teacher)}</p>')
+            body.append(f'<p class="teacher">{said["teacher"]}{said["colon"]} {_text(step.teacher)}</p>')
         sections.append("".join(body) + "</section>")
-    copy = words["answers"] if answers else words["sheet"]
+    copy = said["answers"] if answers else said["sheet"]
     return (f'<!DOCTYPE html>\n<html lang="{html.escape(language)}"><head><meta charset="utf-8">'
             f"<title>{html.escape(lesson.title)} ({copy})</title><style>{STYLE}</style></head><body>"
             f"<h1>{_text(lesson.title)}</h1><p><i>relviz {copy}.</i> {_text(lesson.summary)}</p>"
-            f"<p>{words['name']}{words['colon']} ____________________ &nbsp; {words['date']}{words['colon']} __________</p>"
+            f"<p>{said['name']}{said['colon']} ____________________ &nbsp; {said['date']}{said['colon']} __________</p>"
             + "\n".join(sections) + "</body></html>\n")
 
 
-def write_worksheet(name_or_path: str, output: str | Path, render: Callable[[Sequence[Scene]], list[np.ndarray]],
-                    answers: bool = False, language: str = "en") -> Path:
+# -- pictures for print ---------------------------------------------------------------------
+
+TASK_TARGETS = {"ring": RING, "edge": SILHOUETTE}  # the label that would give a find-it task's answer away
+def printed_labels(step: Step, answers: bool) -> tuple[str, ...]:
+    """The names a printed picture labels: the step's labels, less (in the student's copy) those that
+    answer one of its find-it tasks (item 9 of the window's rule: a task never labels its target)."""
+    if answers:
+        return step.labels
+    hidden = {TASK_TARGETS[task.find] for task in step.tasks if task.find in TASK_TARGETS}
+    starred = {task.star for task in step.tasks if task.find == "image"}
+    objects = sky_objects()
+    return tuple(name for name in step.labels
+                 if name not in hidden and getattr(objects.get(name), "hip", None) not in starred)
+
+
+def write_worksheet(name_or_path: str, output: str | Path, render: Render, answers: bool = False,
+                    language: str = "en", light: Lighten | None = None) -> Path:
     """Write the worksheet of a lesson (shipped name or file) to ``output`` (.html), atomically, its
     words in ``language`` where the lesson is translated; ``render`` turns the steps' scenes into
-    pictures (the command line's: offscreen OpenGL at the requested size)."""
+    pictures (the command line's: offscreen OpenGL at the requested size); ``light``: pictures that
+    save ink (relviz.render.printed.light_picture)."""
     path = check_output(output, (".html", ".htm"), "worksheet")
     lesson = translated(Lesson.load(name_or_path), language)
-    page = worksheet_html(lesson, answers, render, language)
+    page = worksheet_html(lesson, answers, render, language, light)
     with atomic_file(path) as destination:
         destination.write_text(page, encoding="utf-8")
     return path

@@ -145,6 +145,29 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     </message>
 </context>
 <context>
+    <name>CommandLine</name>
+    <message>
+        <source>{count} steps</source>
+        <translation>{count} étapes</translation>
+    </message>
+    <message>
+        <source>wrote {path}</source>
+        <translation>{path} écrit</translation>
+    </message>
+    <message>
+        <source>wrote {path} (with answers)</source>
+        <translation>{path} écrit (avec les réponses)</translation>
+    </message>
+    <message>
+        <source>{name}: no such lesson; the lessons: {names}</source>
+        <translation>{name}&#xa0;: aucune leçon de ce nom&#xa0;; les leçons&#xa0;: {names}</translation>
+    </message>
+    <message>
+        <source>{name}: names several lessons: {names}</source>
+        <translation>{name}&#xa0;: plusieurs leçons commencent ainsi&#xa0;: {names}</translation>
+    </message>
+</context>
+<context>
     <name>DeflectionPlot</name>
     <message>
         <location filename="../plots.py" line="34"/>
@@ -1490,6 +1513,61 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     </message>
 </context>
 <context>
+    <name>SceneError</name>
+    <message>
+        <source>a static observer needs r &gt; {horizon}: nothing stays at rest on or inside the horizon (got {value})</source>
+        <translation>un observateur statique exige r &gt; {horizon}&#xa0;: rien ne peut rester immobile sur l&apos;horizon ni à l&apos;intérieur (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must be &gt; 2: nothing can be at rest on or inside the horizon (got {value})</source>
+        <translation>doit être &gt; 2&#xa0;: rien ne peut rester immobile sur l&apos;horizon ni à l&apos;intérieur (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>circular orbits need r &gt; 3 (timelike only outside the photon sphere; stable for r ≥ 6) (got {value})</source>
+        <translation>une orbite circulaire exige r &gt; 3 (possible seulement hors de la sphère des photons&#xa0;; stable pour r ≥ 6) (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must be &gt; 3: no orbit from infinity turns at r ≤ 3 (got {value})</source>
+        <translation>doit être &gt; 3&#xa0;: aucune orbite venue de l&apos;infini ne fait demi-tour en r ≤ 3 (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must lie in (0, 1) (got {value})</source>
+        <translation>doit être dans ]0&#xa0;; 1[ (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must satisfy 0 ≤ v &lt; 1 (got {value})</source>
+        <translation>doit vérifier 0 ≤ v &lt; 1 (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must be &gt; 0 (got {value})</source>
+        <translation>doit être &gt; 0 (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must be in {allowed} (got {value})</source>
+        <translation>doit être dans {allowed} (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>must be a finite number (got {value})</source>
+        <translation>doit être un nombre fini (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>expected a number, got {value}</source>
+        <translation>un nombre est attendu (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>expected an integer, got {value}</source>
+        <translation>un nombre entier est attendu (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>expected true or false, got {value}</source>
+        <translation>vrai ou faux est attendu (valeur donnée&#xa0;: {value})</translation>
+    </message>
+    <message>
+        <source>{value} is not one of {allowed}</source>
+        <translation>{value} n&apos;est pas l&apos;une des valeurs {allowed}</translation>
+    </message>
+</context>
+<context>
     <name>SkyName</name>
     <message>
         <location filename="../overlay.py" line="33"/>
@@ -1702,6 +1780,81 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <location filename="../viewport.py" line="57"/>
         <source>Look sideways (again: the other side)</source>
         <translation>Regarder de côté (encore&#xa0;: l&apos;autre côté)</translation>
+    </message>
+</context>
+<context>
+    <name>Worksheet</name>
+    <message>
+        <source>(predict before you look)</source>
+        <translation>(prédisez avant de regarder)</translation>
+    </message>
+    <message>
+        <source>Why do you think so?</source>
+        <translation>Justifiez votre choix.</translation>
+    </message>
+    <message>
+        <source>How did you find it?</source>
+        <translation>Détaillez votre raisonnement.</translation>
+    </message>
+    <message>
+        <source>Answer</source>
+        <translation>Réponse</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>juste</translation>
+    </message>
+    <message>
+        <source>wrong</source>
+        <translation>faux</translation>
+    </message>
+    <message>
+        <source>Find it</source>
+        <translation>À trouver</translation>
+    </message>
+    <message>
+        <source>Mark it on the picture above (in the window, click it: relviz judges the click).</source>
+        <translation>Marquez-le sur l&apos;image ci-dessus (dans la fenêtre, cliquez dessus&#xa0;: relviz juge le clic).</translation>
+    </message>
+    <message>
+        <source>Hint</source>
+        <translation>Indice</translation>
+    </message>
+    <message>
+        <source>before the step&apos;s switches: predict first</source>
+        <translation>avant les changements de l&apos;étape&#xa0;: prédisez d&apos;abord</translation>
+    </message>
+    <message>
+        <source>Now look: the step&apos;s view, once you have answered</source>
+        <translation>Une fois que vous avez répondu, regardez&#xa0;: la vue de l&apos;étape</translation>
+    </message>
+    <message>
+        <source>the step&apos;s view</source>
+        <translation>la vue de l&apos;étape</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <source>Teacher note</source>
+        <translation>Note pour l&apos;enseignant</translation>
+    </message>
+    <message>
+        <source>teacher&apos;s copy, with answers</source>
+        <translation>exemplaire de l&apos;enseignant, avec les réponses</translation>
+    </message>
+    <message>
+        <source>worksheet</source>
+        <translation>fiche d&apos;exercices</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
     </message>
 </context>
 </TS>
