@@ -68,10 +68,11 @@ def system_language(environ: Mapping[str, str] = os.environ, available: list[str
 @cache
 def catalogue(language: str) -> Mapping[tuple[str, str], str]:
     """(context, English text) → translation, from relviz_<language>.ts (unfinished and obsolete
-    entries left out: they stay English). English has an empty catalogue."""
-    if language == SOURCE_LANGUAGE:
-        return {}
+    entries left out: they stay English). English, and a language relviz does not speak (a C
+    locale), have an empty catalogue."""
     path = TRANSLATIONS / f"relviz_{language}.ts"
+    if language == SOURCE_LANGUAGE or not path.is_file():
+        return {}
     entries = {}
     for context in ElementTree.parse(path).getroot().iter("context"):
         name = context.findtext("name", "")
