@@ -36,7 +36,9 @@ DEFAULT_STEP = 0
 
 TAU_KEY = "observer.tau"
 TRAJECTORY_ENDS = ("start", "end")
-LESSON_KEYS = ("title", "summary", "scene", "step")
+LESSON_KEYS = ("title", "summary", "level", "scene", "step")
+LEVELS = ("university", "school")
+"""Whom a lesson speaks to (its ``level``, the first by default): the chooser groups the lessons by it."""
 STEP_KEYS = ("title", "caption", "labels", "text", "set", "animate")
 CAPTION_MAX_CHARACTERS = 140  # one or two lines of the presenting caption at 1024×768
 ASKING_KEYS = ("teacher", "question", "task")  # what a step asks of the student: read by _asking
@@ -146,13 +148,15 @@ class Step:
 
 @dataclass(frozen=True)
 class Lesson:
-    """A lesson: its name (the file stem), title, summary, steps and the file it came from."""
+    """A lesson: its name (the file stem), title, summary, steps, the file it came from, and its
+    level (one of LEVELS: "school" for 14–18-year-olds, without formulas)."""
 
     name: str
     title: str
     summary: str
     steps: tuple[Step, ...]
     path: Path
+    level: str = LEVELS[0]
 
     @classmethod
     def load(cls, path_or_name: str | Path) -> Lesson:
@@ -302,7 +306,13 @@ class _LessonReader:
             steps.append(self._step(table, number, scene))
             scene = steps[-1].scene
         return Lesson(name=self.path.stem, title=title, summary=summary, steps=tuple(steps),
-                      path=self.path)
+                      path=self.path, level=self._level(data))
+
+    def _level(self, data: Mapping[str, Any]) -> str:
+        level = data.get("level", LEVELS[0])
+        if level not in LEVELS:
+            raise self.error(f"expected one of {', '.join(LEVELS)}, got {describe(level)}", where="level")
+        return level
 
     def _parse(self) -> dict[str, Any]:
         """The file's tables, read and parsed as a scene file is (regular file, size, depth)."""

@@ -245,7 +245,8 @@ def r_is(name, number):
     return lambda: radius(name, number)
 
 
-L00, L01, L02, L03, L04, L05, L06, L07, L08, L09, L10 = sorted(lesson_names())
+UNIVERSITY = sorted(name for name in lesson_names() if load_lesson(name).level == "university")  # school: test_school_lessons.py
+L00, L01, L02, L03, L04, L05, L06, L07, L08, L09, L10 = UNIVERSITY
 
 # (lesson, step): [(phrase with one {} or {spec}, value computed for that step's scene)]
 CLAIMS = {
@@ -535,7 +536,7 @@ def uncovered_numbers(key, phrases):
     return [m.group() for m in NUMBER.finditer(narration) if not covered[m.start(): m.end()].all()]
 
 
-@pytest.mark.parametrize("name", sorted(lesson_names()))
+@pytest.mark.parametrize("name", UNIVERSITY)
 def test_every_number_in_the_narration_is_claimed_or_given(name):
     """A number in a step's text is a claim recomputed above, a scene setting checked above, or one
     of the formulas and definitions in GIVEN: none is left unchecked."""
