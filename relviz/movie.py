@@ -44,6 +44,7 @@ MOVIE_SUFFIXES = (".mp4", ".m4v", ".mov", ".mkv")  # containers that hold H.264
 FRAME_NAMES = r"frame_\d{5,}\.png"  # the PNG frames (frame_name): a new export replaces the whole set
 FFMPEG_TIMEOUT_S = 60.0  # ffmpeg taking no frame, or not finishing after the last, this long has hung
 QUEUED_FRAMES = 4  # frames waiting for ffmpeg while the next ones render
+FEEDER_POLL_S = 0.25  # how often a feeder waiting for a frame looks whether the movie was released
 
 
 def parse_steps(text: str, lesson: Lesson) -> list[int]:
@@ -249,6 +250,10 @@ def export_lesson(lesson: Lesson, step_numbers: Sequence[int] | None = None, fps
     return bar.done, seconds
 
 
+class _Released(Exception):
+    """(The feeder thread) MovieWriter.release was called: stop feeding ffmpeg."""
+
+
 class _FrameWriteError(Exception):
     """An OSError writing a PNG frame, carried past the movie's atomic_file (which reports every
     OSError of its block as the movie's) to _frames_named."""
@@ -296,6 +301,7 @@ class MovieWriter:
                                "reinstall imageio-ffmpeg or point IMAGEIO_FFMPEG_EXE at an ffmpeg") from None
         self._frames: queue.Queue[bytes | None] = queue.Queue(maxsize=QUEUED_FRAMES)
         self._delivered = False  # set by the feeder once ffmpeg has taken every frame and the end
+        self._released = threading.Event()  # set by release(): the feeder stops at its next frame
         self._feeder = threading.Thread(target=self._feed, name="ffmpeg frames", daemon=True)
         try:
             self._feeder.start()
@@ -308,12 +314,23 @@ class MovieWriter:
         """(The feeder thread) write each queued frame to ffmpeg; at None, close its input and mark
         every frame delivered (``_delivered``)."""
         try:
-            while (frame := self._frames.get()) is not None:
+            while (frame := self._next_frame()) is not None:
                 self._process.stdin.write(frame)
             self._process.stdin.close()
             self._delivered = True
-        except (OSError, ValueError):  # ffmpeg quit (or was killed): send() and close() say why
+        except (OSError, ValueError, _Released):  # ffmpeg quit (or was killed): send() and close() say why
             pass
+
+    def _next_frame(self) -> bytes | None:
+        """(The feeder thread) the next queued frame; _Released once release() was called. It never
+        waits on the queue alone: small frames are buffered by ffmpeg's stdin rather than failing
+        once ffmpeg is killed, so a feeder could empty a full queue and wait for ever for the end."""
+        while not self._released.is_set():
+            try:
+                return self._frames.get(timeout=FEEDER_POLL_S)
+            except queue.Empty:
+                pass
+        raise _Released
 
     def send(self, image: np.ndarray) -> None:
         if image.shape != (self.size[1], self.size[0], 3):
@@ -371,10 +388,7 @@ class MovieWriter:
         end the feeder; free the log."""
         if self._process.poll() is None:
             self._kill()
-        try:
-            self._frames.put_nowait(None)  # a feeder waiting for a frame ends
-        except queue.Full:
-            pass  # it is writing, which fails now that ffmpeg is gone
+        self._released.set()  # a feeder waiting for a frame ends; one writing fails now that ffmpeg is gone
         self._feeder.join()
         if self._process.stdin and not self._process.stdin.closed:
             try:

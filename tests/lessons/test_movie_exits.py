@@ -143,6 +143,42 @@ def test_ffmpeg_is_stopped_when_its_feeder_thread_cannot_start(tmp_path, monkeyp
     assert previous_movie.read_bytes() == b"the previous movie" and leftovers(tmp_path) == []
 
 
+def test_release_ends_a_feeder_that_buffered_the_queued_frames(tmp_path, monkeypatch):
+    """Ctrl-C with the queue full (issue 26): release() killed ffmpeg and found no room for the end
+    marker; the feeder's small writes went into stdin's buffer without an error, it emptied the
+    queue and waited for ever for a frame, and release() for it."""
+    import threading
+
+    monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "exec sleep 600")))
+    writer = relviz.movie.MovieWriter(tmp_path / "out.mp4", (16, 12), 8.0)
+    stdin, writing, may_write = writer._process.stdin, threading.Event(), threading.Event()
+
+    class HeldStdin:  # the feeder is held in its first write until release() waits for it
+        closed = property(lambda self: stdin.closed)
+
+        def write(self, data):
+            writing.set()
+            may_write.wait()
+            return stdin.write(data)
+
+        def close(self):
+            stdin.close()
+
+    writer._process.stdin = HeldStdin()
+    join = writer._feeder.join
+    monkeypatch.setattr(writer._feeder, "join", lambda *args: (may_write.set(), join(*args)))
+    frame = np.zeros((12, 16, 3), np.uint8)
+    writer.send(frame)
+    assert writing.wait(30)
+    for _ in range(relviz.movie.QUEUED_FRAMES):
+        writer.send(frame)
+    releasing = threading.Thread(target=writer.release, daemon=True)
+    releasing.start()
+    releasing.join(10)
+    assert not releasing.is_alive(), "release() waits for ever on the feeder"
+    assert not writer._feeder.is_alive() and gone(tmp_path / "ffmpeg.pid")
+
+
 def test_ffmpeg_killed_by_a_signal_is_said_so(tmp_path, monkeypatch, capsys, previous_movie,
                                               offscreen_gl):  # noqa: F811
     """Popen's status of a killed ffmpeg is minus the signal: the error read "exit status -9"."""
