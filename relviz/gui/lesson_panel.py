@@ -184,7 +184,9 @@ class QuestionBox(AskingBox):
             self.number.returnPressed.connect(self.check)
             row.addWidget(self.number, stretch=1)
             if question.unit:
-                row.addWidget(QLabel(question.unit))
+                unit = QLabel(question.unit)
+                unit.setTextFormat(Qt.TextFormat.PlainText)  # a lesson file's text, as every other field
+                row.addWidget(unit)
         else:
             for index, choice in enumerate(question.choices):
                 button = QRadioButton()  # its words in a label beside it, which wraps (a button's does not)

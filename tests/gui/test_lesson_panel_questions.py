@@ -171,6 +171,21 @@ def test_the_narration_is_plain_text_with_glossary_links(window, monkeypatch, tm
     assert panel.term.isVisible() and shown_text(panel.term).startswith("Einstein ring: The ring in which")
 
 
+def test_a_numeric_questions_unit_is_plain_text(qapp, tmp_path):
+    """The unit was a rich-text QLabel: an <img> of a local file from a lesson drew in the panel."""
+    from PySide6.QtWidgets import QLabel
+
+    from relviz.gui.lesson_panel import QuestionBox
+    from relviz.teaching.questions import Question
+
+    unit = f'<img src="{tmp_path / "local.png"}"><b>km</b>'
+    box = QuestionBox(1, Question(prompt="How far?", answer=1.0, explain=("So far.",), tolerance=0.1, unit=unit),
+                      False)
+    shown = [label for label in box.findChildren(QLabel) if label.text() == unit]
+    assert len(shown) == 1 and shown[0].textFormat() == Qt.TextFormat.PlainText
+    destroy_now(box)
+
+
 def test_every_control_of_the_lesson_panel_has_a_name_and_takes_the_keyboard(window):
     panel = window.lesson_panel
     panel.show_lesson("04_amplification", 4)  # a step with choices
