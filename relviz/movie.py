@@ -116,7 +116,10 @@ def caption_size(texts: Sequence[str], width: int, height: int) -> int:
     band = max(8, round(height * CAPTION_BAND))
     measure = ImageDraw.Draw(Image.new("RGB", (1, 1)))
     size = max(6, round(band * 0.7))
-    while size > 6 and max(measure.textlength(text, font=label_font(size, bold=True)) for text in texts) > width - band // 2:
+    def widest(size: int) -> float:
+        return max(measure.textlength(text, font=label_font(size, bold=True)) for text in texts)
+
+    while size > 6 and widest(size) > width - band // 2:
         size -= 1
     return size
 
@@ -147,7 +150,9 @@ def rendered_frames(lesson: Lesson, step_numbers: Sequence[int], fps: float, siz
             caption = step_caption(lesson, number)
             for frame_scene, repeat in step_frames(lesson.steps[number - 1], fps, hold):
                 image = renderer.render(frame_scene)
-                yield number, frame_scene, image if captions == "none" else burn_caption(image, caption, font_size), repeat
+                if captions != "none":
+                    image = burn_caption(image, caption, font_size)
+                yield number, frame_scene, image, repeat
 
 
 class ProgressBar:

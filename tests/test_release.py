@@ -89,7 +89,8 @@ def test_the_wheel_carries_the_licences_the_version_and_both_launchers(built):
         assert archive.read(f"{info}/licenses/LICENSE") == (ROOT / "LICENSE").read_bytes()
         entry_points = archive.read(f"{info}/entry_points.txt").decode("utf-8")
     assert metadata["Version"] == relviz.__version__ and metadata["License-Expression"] == "MIT"
-    assert not [c for c in metadata.get_all("Classifier") if c.startswith("License ::")]  # PEP 639: the expression alone
+    # PEP 639: the expression alone
+    assert not [c for c in metadata.get_all("Classifier") if c.startswith("License ::")]
     assert "[console_scripts]\nrelviz = relviz.cli:main" in entry_points
     assert "[gui_scripts]\nrelviz-app = relviz.cli:main" in entry_points
 

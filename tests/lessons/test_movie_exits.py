@@ -195,7 +195,8 @@ def test_a_wrapper_ffmpeg_that_stops_reading_is_stopped_with_what_it_started(tmp
     child kept the pipe open, the feeder stayed blocked on it and relviz waited forever."""
     child = tmp_path / "child.pid"
     env = {**os.environ, "IMAGEIO_FFMPEG_EXE": str(fake_ffmpeg(tmp_path, f"sh -c 'echo $$ > {child}; exec sleep 600'"))}
-    quick = "import sys, relviz.movie, relviz.cli; relviz.movie.FFMPEG_TIMEOUT_S = 1.0; sys.exit(relviz.cli.main(sys.argv[1:]))"
+    quick = ("import sys, relviz.movie, relviz.cli; relviz.movie.FFMPEG_TIMEOUT_S = 1.0; "
+             "sys.exit(relviz.cli.main(sys.argv[1:]))")
     done = subprocess.run([sys.executable, "-c", quick, *movie_argv(write_lesson(tmp_path), "--movie", previous_movie,
                                                                     size="320x240")],
                           capture_output=True, text=True, env=env, timeout=120)
