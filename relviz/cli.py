@@ -14,19 +14,21 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from relviz import __version__
+from relviz.outputs import to_stdout
 from relviz.render import RenderNotice
 
 INTERRUPTED = 130  # the shell's status for a command ended by SIGINT (128 + 2)
 BROKEN_PIPE = 141  # and by SIGPIPE (128 + 13)
 ENDING_SIGNALS = tuple(getattr(signal, name) for name in ("SIGTERM", "SIGHUP") if hasattr(signal, name))
-OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",)}
+OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",),
+                    "worksheet": ("output",)}
 
 
 def _probe(args) -> int:
     from relviz.probe import format_probe, probe, probe_json
 
     result = probe(args.observer, args.r, args.look, args.around, args.spacetime, args.method)
-    print(probe_json(result) if args.json else format_probe(result))
+    to_stdout(probe_json(result) if args.json else format_probe(result))
     return 0
 
 
@@ -94,7 +96,7 @@ def _render(args) -> int:
         image = renderer.render(scene)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({width}×{height})"))
+    to_stdout(printable_line(f"wrote {path} ({width}×{height})"))
     return 0
 
 
@@ -103,7 +105,7 @@ def _bench(args) -> int:
 
     width, height = args.size
     result = run_bench(width, height, args.frames)
-    print(json.dumps(result, indent=2) if args.json else format_bench(result))
+    to_stdout(json.dumps(result, indent=2) if args.json else format_bench(result))
     return 0
 
 
@@ -138,7 +140,7 @@ def _panel(args) -> int:
     image = effect_panel(scene, args.size, columns=args.columns, divided=args.divided)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
+    to_stdout(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
     return 0
 
 
@@ -147,12 +149,24 @@ def _lessons(args) -> int:
 
     if args.json:
         from relviz.teaching.worksheet import lessons_json
-        print(lessons_json(args.language))
+        to_stdout(_json_for(sys.stdout, lessons_json(args.language)))
         return 0
     for name in lesson_names():
         lesson = load_lesson(name)
-        print(f"{name}  ({len(lesson.steps)} steps)  {lesson.title}\n    {lesson.summary}")
+        to_stdout(printable_line(f"{name}  ({len(lesson.steps)} steps)  {lesson.title}"))
+        to_stdout(printable_line(f"    {lesson.summary}"))
     return 0
+
+
+def _json_for(stream, text: str) -> str:
+    """JSON ``text`` as ``stream`` can carry it: as it is where its encoding has every character (UTF-8),
+    else with ``\\uXXXX`` escapes (an ASCII or cp1252 stdout would otherwise write ``\\xb0``, which
+    is not JSON)."""
+    try:
+        text.encode(getattr(stream, "encoding", None) or "utf-8")
+    except (UnicodeEncodeError, LookupError):
+        return json.dumps(json.loads(text), ensure_ascii=True, indent=2)
+    return text
 
 
 def _worksheet(args) -> int:
@@ -165,7 +179,7 @@ def _worksheet(args) -> int:
     path = write_worksheet(args.name, args.output, lambda scenes: render_scenes(scenes, args.size),
                            answers=args.answers, language=args.language)
     args.written = True
-    print(f"wrote {path}{' (with answers)' if args.answers else ''}")
+    to_stdout(printable_line(f"wrote {path}{' (with answers)' if args.answers else ''}"))
     return 0
 
 
@@ -183,7 +197,8 @@ def _lesson(args) -> int:
                                     hold=HOLD_SECONDS if args.hold is None else args.hold, captions=args.captions)
     args.written = True
     written = " and ".join(str(path) for path in (args.movie, args.frames) if path)
-    print(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, in {seconds:.1f} s"))
+    to_stdout(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, "
+                             f"in {seconds:.1f} s"))
     return 0
 
 
@@ -203,12 +218,12 @@ def _figures(args) -> int:
     out = check_folder(args.out, "out")
     with staged_folder(out) as staging:
         def report(line: str) -> None:  # progress: the figure is not in --out until all are done
-            print(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1), flush=True)
+            to_stdout(printable_line(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1)))
 
         write_figures(numbers, staging, size, report=report)
         names = sorted(path.name for path in staging.iterdir())
     args.written = True
-    print(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
+    to_stdout(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
     return 0
 
 
@@ -329,7 +344,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", help="a shipped lesson's name (see relviz lessons) or a lesson file")
     p.add_argument("--movie", metavar="OUT.mp4", help="H.264 movie to write (.mp4, .m4v, .mov or .mkv)")
     p.add_argument("--frames", metavar="DIR", help="folder for PNG frames, each carrying its scene")
-    p.add_argument("--size", type=parse_size, metavar="WxH", help="frame size (default 320x240; H.264 needs even sizes)")
+    p.add_argument("--size", type=parse_size, metavar="WxH",
+                   help="frame size (default 320x240; H.264 needs even sizes)")
     p.add_argument("--fps", type=float, help="frames per second, 1 to 240 (default 24)")
     p.add_argument("--steps", metavar="N,N", help="steps to render, counted from 1 (default: all)")
     p.add_argument("--hold", type=float, metavar="SECONDS",
@@ -360,17 +376,20 @@ def main(argv: list[str] | None = None) -> int:
             warnings.showwarning = _print_render_notice(args.command, warnings.showwarning)
             warnings.simplefilter("once", RenderNotice)
             status = args.run(args)
-        sys.stdout.flush()  # a closed pipe shows here, not at exit (where Python would end with status 120)
+        to_stdout()  # a closed pipe or a full disk shows here, not at exit (where Python would end with status 120)
         return status
     except KeyboardInterrupt:
         print(printable_line(f"relviz {args.command}: interrupted{_outputs_left(args)}"), file=sys.stderr)
         return INTERRUPTED
     except Ended as ended:
-        print(printable_line(f"relviz {args.command}: ended by {signal.Signals(ended.number).name}{_outputs_left(args)}"),
-              file=sys.stderr)
+        name = signal.Signals(ended.number).name
+        print(printable_line(f"relviz {args.command}: ended by {name}{_outputs_left(args)}"), file=sys.stderr)
         return 128 + ended.number
     except BrokenPipeError:  # whoever read the output stopped (relviz lessons | head -1): end quietly, as cat does
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):  # no descriptor (a test's captured stdout)
+            pass
         return BROKEN_PIPE
     except (ValueError, RuntimeError, OSError, ArithmeticError) as error:  # SceneError etc. name the field or file
         from relviz.outputs import OutputError

@@ -40,6 +40,26 @@ class OutputError(OSError):
     """A write that failed; the message names the file and says what was left of it."""
 
 
+def to_stdout(line: str | None = None) -> None:
+    """Print ``line`` of a command's result and flush standard output (without a line: flush what was
+    printed). Standard output that cannot take it (a full disk: ``> /dev/full``; a pipe whose reader
+    stopped) is pointed at os.devnull, so that Python's own flush at exit does not fail again, and
+    the error raised: a BrokenPipeError as it is (the reader stopped: the command ends quietly), any
+    other as an OSError naming standard output."""
+    try:
+        if line is not None:
+            print(line)
+        sys.stdout.flush()
+    except OSError as error:
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):  # no descriptor (a test's captured stdout)
+            pass
+        if isinstance(error, BrokenPipeError):
+            raise
+        raise OSError(f"standard output: cannot write ({error.strerror or error})") from None
+
+
 def check_output(path: str | Path, suffixes: Sequence[str], what: str = "output") -> Path:
     """The destination as a Path, or a ValueError naming ``what`` if it cannot take a file: an
     existing folder, a device or FIFO (/dev/full), a name longer than NAME_MAX bytes, or a name

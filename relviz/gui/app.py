@@ -21,10 +21,11 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import QApplication
 
+from relviz.cli import printable_line
 from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
 from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, LessonError, languages, lesson_names
-from relviz.outputs import atomic_file
+from relviz.outputs import atomic_file, to_stdout
 
 FIRST_FRAME_TIMEOUT_MS = 180_000
 GL_START_TIMEOUT_MS = 20_000  # the view's OpenGL must have started by then (it takes < 1 s here)
@@ -238,16 +239,16 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
     if language is not None and language not in spoken:
         problem = f"--language: relviz has no {language!r}; it has: {', '.join(spoken)}"
     if problem:
-        print(f"relviz gui: error: {problem}", file=sys.stderr)
+        print(printable_line(f"relviz gui: error: {problem}"), file=sys.stderr)
         return 2
     app = application()
     language = language or system_language(spoken)
     problem = install_translators(app, language) if language in window_languages() else ""
     if problem:
-        print(f"relviz gui: warning: {problem}; the window stays in English", file=sys.stderr)
+        print(printable_line(f"relviz gui: warning: {problem}; the window stays in English"), file=sys.stderr)
     problem = opengl_problem()
     if problem:
-        print(f"relviz gui: error: {problem}", file=sys.stderr)
+        print(printable_line(f"relviz gui: error: {problem}"), file=sys.stderr)
         return 2
     from relviz.gui.window import MainWindow
 
@@ -256,17 +257,27 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
         window.viewport.lowest_preview_scale = 1.0
     if scene_path is not None:
         if not window.open_scene(scene_path):
-            print(f"relviz gui: error: {window.message.text()}", file=sys.stderr)
+            print(printable_line(f"relviz gui: error: {window.message.text()}"), file=sys.stderr)
             return 2
     else:
         window.lesson_panel.ask_predictions = not (screenshot or present)  # a picture of the step as it is
         window.lesson_panel.set_language(language if language in languages() else "en")
         window.lesson_panel.show_lesson(name, DEFAULT_STEP if step is None else step - 1)
     failures: list[str] = []
+    unprinted: list[OSError] = []  # stdout could not take the result: raised once the window has closed
 
     def fail(message: str) -> None:
         failures.append(message)
         QTimer.singleShot(0, app.quit)  # also when it comes before the event loop runs (show() draws)
+
+    def say_and_quit(line: str) -> None:
+        """Print the result and quit, also where standard output cannot take it (``| true``, ``> /dev/full``):
+        an error in a Qt slot would be a traceback, and the window would never quit."""
+        try:
+            to_stdout(line)
+        except OSError as error:
+            unprinted.append(error)
+        app.quit()
 
     window.viewport.gl_failed.connect(fail)
     window.resize(*(size or opening_size(app.primaryScreen().availableGeometry().size())))
@@ -278,7 +289,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
     if labels:
         window.show_labels(True)
     if failures:  # the view's context failed while the window opened
-        print(f"relviz gui: error: {failures[0]}", file=sys.stderr)
+        print(printable_line(f"relviz gui: error: {failures[0]}"), file=sys.stderr)
         return 2
     if screenshot is not None:
         def save() -> None:
@@ -290,15 +301,13 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
                 fail(f"--screenshot: {error}")
                 return
             view, area = window.viewport, window.width() * window.height()
-            print(f"wrote {screenshot} ({window.width()}×{window.height()}; the view {view.width()}×{view.height()}, "
-                  f"{view.width() * view.height() / area:.0%} of the window)")
-            app.quit()
+            say_and_quit(f"wrote {screenshot} ({window.width()}×{window.height()}; the view "
+                         f"{view.width()}×{view.height()}, {view.width() * view.height() / area:.0%} of the window)")
 
         when_full_frame(window, save)
     elif measure_fps is not None:
         def report(rate: float, drawn) -> None:
-            print(frame_rate_report(window, rate, drawn))
-            app.quit()
+            say_and_quit(frame_rate_report(window, rate, drawn))
 
         def measure() -> None:
             fit_view(window, *MEASURE_VIEW_SIZE)
@@ -313,6 +322,8 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
                           or fail("the view's OpenGL context did not start (OpenGL 3.3 core is needed)"))
     code = app.exec()
     if failures:
-        print(f"relviz gui: error: {failures[0]}", file=sys.stderr)
+        print(printable_line(f"relviz gui: error: {failures[0]}"), file=sys.stderr)
         return 2
+    if unprinted:
+        raise unprinted[0]  # relviz.cli.main ends as every command does (quietly for a closed pipe)
     return code
