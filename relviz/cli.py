@@ -15,19 +15,21 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from relviz import __version__
+from relviz.outputs import to_stdout
 from relviz.render import RenderNotice
 
 INTERRUPTED = 130  # the shell's status for a command ended by SIGINT (128 + 2)
 BROKEN_PIPE = 141  # and by SIGPIPE (128 + 13)
 ENDING_SIGNALS = tuple(getattr(signal, name) for name in ("SIGTERM", "SIGHUP") if hasattr(signal, name))
-OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",)}
+OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",),
+                    "worksheet": ("output",)}
 
 
 def _probe(args) -> int:
     from relviz.probe import format_probe, probe, probe_json
 
     result = probe(args.observer, args.r, args.look, args.around, args.spacetime, args.method)
-    print(probe_json(result) if args.json else format_probe(result))
+    to_stdout(probe_json(result) if args.json else format_probe(result))
     return 0
 
 
@@ -95,7 +97,7 @@ def _render(args) -> int:
         image = renderer.render(scene)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({width}×{height})"))
+    to_stdout(printable_line(f"wrote {path} ({width}×{height})"))
     return 0
 
 
@@ -104,7 +106,7 @@ def _bench(args) -> int:
 
     width, height = args.size
     result = run_bench(width, height, args.frames)
-    print(json.dumps(result, indent=2) if args.json else format_bench(result))
+    to_stdout(json.dumps(result, indent=2) if args.json else format_bench(result))
     return 0
 
 
@@ -139,7 +141,7 @@ def _panel(args) -> int:
     image = effect_panel(scene, args.size, columns=args.columns, divided=args.divided)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
+    to_stdout(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
     return 0
 
 
@@ -160,19 +162,19 @@ def _lessons(args) -> int:
         from relviz.teaching.worksheet import lessons_json
 
         text = lessons_json(language, names)
-        print(text)
+        to_stdout(_json_for(sys.stdout, text))
         return 1 if any("error" in entry for entry in json.loads(text)["lessons"]) else 0
     status = 0
     for name in names:
         try:
             lesson = load_lesson(name, language)
         except LessonError as error:
-            print(printable_line(f"{name}  unreadable: {error}"))
+            to_stdout(printable_line(f"{name}  unreadable: {error}"))
             status = 1
             continue
         steps = translate("CommandLine", QT_TRANSLATE_NOOP("CommandLine", "{count} steps"), language)
-        print(printable_line(f"{lesson.name}  ({steps.format(count=len(lesson.steps))})  {lesson.title}"))
-        print("    " + printable_line(lesson.summary))
+        to_stdout(printable_line(f"{lesson.name}  ({steps.format(count=len(lesson.steps))})  {lesson.title}"))
+        to_stdout(printable_line(f"    {lesson.summary}"))
     return status
 
 
@@ -195,8 +197,8 @@ def _check_lessons(args, files: list[str]) -> int:
     for path in files:
         report = check_lesson(path, render)
         for finding in report.findings:
-            print(printable_line(str(finding)))
-        print(printable_line(report.summary()), flush=True)
+            to_stdout(printable_line(str(finding)))
+        to_stdout(printable_line(report.summary()))
         status = max(status, 1 if report.errors else 0)
     return status
 
@@ -227,6 +229,17 @@ def shipped_or_file(name: str, language: str = "en") -> str:
     raise ValueError(translate("CommandLine", words, language).format(name=name, names=", ".join(starting or names)))
 
 
+def _json_for(stream, text: str) -> str:
+    """JSON ``text`` as ``stream`` can carry it: as it is where its encoding has every character (UTF-8),
+    else with ``\\uXXXX`` escapes (an ASCII or cp1252 stdout would otherwise write ``\\xb0``, which
+    is not JSON)."""
+    try:
+        text.encode(getattr(stream, "encoding", None) or "utf-8")
+    except (UnicodeEncodeError, LookupError):
+        return json.dumps(json.loads(text), ensure_ascii=True, indent=2)
+    return text
+
+
 def _worksheet(args) -> int:
     from relviz.i18n import QT_TRANSLATE_NOOP, translate
     from relviz.render.gl import render_scenes
@@ -247,7 +260,7 @@ def _worksheet(args) -> int:
     args.written = True
     wrote = (QT_TRANSLATE_NOOP("CommandLine", "wrote {path} (with answers)") if args.answers else
              QT_TRANSLATE_NOOP("CommandLine", "wrote {path}"))
-    print(translate("CommandLine", wrote, language).format(path=path))
+    to_stdout(printable_line(translate("CommandLine", wrote, language).format(path=path)))
     return 0
 
 
@@ -265,7 +278,8 @@ def _lesson(args) -> int:
                                     hold=HOLD_SECONDS if args.hold is None else args.hold, captions=args.captions)
     args.written = True
     written = " and ".join(str(path) for path in (args.movie, args.frames) if path)
-    print(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, in {seconds:.1f} s"))
+    to_stdout(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, "
+                             f"in {seconds:.1f} s"))
     return 0
 
 
@@ -285,12 +299,12 @@ def _figures(args) -> int:
     out = check_folder(args.out, "out")
     with staged_folder(out) as staging:
         def report(line: str) -> None:  # progress: the figure is not in --out until all are done
-            print(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1), flush=True)
+            to_stdout(printable_line(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1)))
 
         write_figures(numbers, staging, size, report=report)
         names = sorted(path.name for path in staging.iterdir())
     args.written = True
-    print(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
+    to_stdout(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
     return 0
 
 
@@ -424,7 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", help="a shipped lesson's name (see relviz lessons) or a lesson file")
     p.add_argument("--movie", metavar="OUT.mp4", help="H.264 movie to write (.mp4, .m4v, .mov or .mkv)")
     p.add_argument("--frames", metavar="DIR", help="folder for PNG frames, each carrying its scene")
-    p.add_argument("--size", type=parse_size, metavar="WxH", help="frame size (default 320x240; H.264 needs even sizes)")
+    p.add_argument("--size", type=parse_size, metavar="WxH",
+                   help="frame size (default 320x240; H.264 needs even sizes)")
     p.add_argument("--fps", type=float, help="frames per second, 1 to 240 (default 24)")
     p.add_argument("--steps", metavar="N,N", help="steps to render, counted from 1 (default: all)")
     p.add_argument("--hold", type=float, metavar="SECONDS",
@@ -455,17 +470,20 @@ def main(argv: list[str] | None = None) -> int:
             warnings.showwarning = _print_render_notice(args.command, warnings.showwarning)
             warnings.simplefilter("once", RenderNotice)
             status = args.run(args)
-        sys.stdout.flush()  # a closed pipe shows here, not at exit (where Python would end with status 120)
+        to_stdout()  # a closed pipe or a full disk shows here, not at exit (where Python would end with status 120)
         return status
     except KeyboardInterrupt:
         print(printable_line(f"relviz {args.command}: interrupted{_outputs_left(args)}"), file=sys.stderr)
         return INTERRUPTED
     except Ended as ended:
-        print(printable_line(f"relviz {args.command}: ended by {signal.Signals(ended.number).name}{_outputs_left(args)}"),
-              file=sys.stderr)
+        name = signal.Signals(ended.number).name
+        print(printable_line(f"relviz {args.command}: ended by {name}{_outputs_left(args)}"), file=sys.stderr)
         return 128 + ended.number
     except BrokenPipeError:  # whoever read the output stopped (relviz lessons | head -1): end quietly, as cat does
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):  # no descriptor (a test's captured stdout)
+            pass
         return BROKEN_PIPE
     except (ValueError, RuntimeError, OSError, ArithmeticError) as error:  # SceneError etc. name the field or file
         from relviz.outputs import OutputError
