@@ -13,6 +13,7 @@ from __future__ import annotations
 import functools
 import html
 import re
+import sys
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QSettings, Qt, Signal
 from PySide6.QtGui import QAction
@@ -260,7 +261,8 @@ class LessonPanel(QWidget):
         self.ask_predictions = True  # off while presenting and for screenshots: steps show whole
         self.questions: list[QuestionBox] = []
         self.tasks: list[TaskBox] = []
-        self.progress = Progress.from_json(QSettings().value(PROGRESS_KEY, "", type=str))
+        self._progress_warned = False  # a settings file that cannot be read or written is told once
+        self.progress = self._stored_progress(warn=True)
         self.chooser = ElidedComboBox()
         self.chooser.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.chooser.setMinimumContentsLength(12)
@@ -387,7 +389,7 @@ class LessonPanel(QWidget):
         self.lesson = lesson
         self.chooser.setCurrentIndex(self.chooser.findData(str(lesson.path)))
         self.chooser.setToolTip(f"<b>{html.escape(lesson.title)}</b><br>{html.escape(lesson.summary)}")
-        self.show_step(min(step_index, len(lesson.steps) - 1))
+        self.show_step(max(0, min(step_index, len(lesson.steps) - 1)))
 
     def _lesson(self, name: str) -> Lesson | LessonError:
         """A shipped lesson in the panel's language (English where it has no translation)."""
@@ -439,7 +441,7 @@ class LessonPanel(QWidget):
         self.chooser.setCurrentIndex(self.names.index(name))
         self.lesson = lesson
         self.chooser.setToolTip(f"<b>{html.escape(lesson.title)}</b><br>{html.escape(lesson.summary)}")
-        self.show_step(min(step_index, len(lesson.steps) - 1))
+        self.show_step(max(0, min(step_index, len(lesson.steps) - 1)))
 
     def show_step(self, index: int) -> None:
         """Apply a step's scene (at the start of its animation) and show its text and questions; a
@@ -566,12 +568,38 @@ class LessonPanel(QWidget):
     def reset_progress(self) -> None:
         """Forget all progress, and show the step again as new."""
         self.progress = Progress()
-        self._save_progress()
+        self._save_progress(merge=False)
         if self.lesson is not None:
             self.show_step(self.step_index)
 
-    def _save_progress(self) -> None:
-        QSettings().setValue(PROGRESS_KEY, self.progress.to_json())
+    def _warn_once(self, settings: QSettings, what: str) -> None:
+        if not self._progress_warned:
+            self._progress_warned = True
+            print(f"relviz: {settings.fileName()}: {what}", file=sys.stderr)
+
+    def _stored_progress(self, warn: bool) -> Progress:
+        """The progress in the settings (as another window may have saved it since); one that cannot
+        be read is no progress, and said once (naming the settings file) where ``warn``."""
+        settings = QSettings()
+        settings.sync()
+        try:
+            return Progress.parse(settings.value(PROGRESS_KEY, ""))
+        except ValueError as error:
+            if warn:
+                self._warn_once(settings, f"the lesson progress cannot be read ({error}); starting with none")
+            return Progress()
+
+    def _save_progress(self, merge: bool = True) -> None:
+        """Save the progress, merged with what another window with the same settings saved meanwhile
+        (not on a reset); a settings file that cannot be written is said once."""
+        if merge:
+            self.progress = self.progress.merged(self._stored_progress(warn=False))
+        settings = QSettings()
+        settings.setValue(PROGRESS_KEY, self.progress.to_json())
+        settings.sync()
+        if settings.status() != QSettings.Status.NoError:
+            self._warn_once(settings, "the lesson progress cannot be saved (is the folder full or read-only?); "
+                                      "it is kept only until the window closes")
 
     def _show_done(self) -> None:
         if self.lesson is None:
