@@ -6,7 +6,8 @@
 # relviz's resources go where the wheel puts them (relviz/_shaders, relviz/_lessons, relviz/_data,
 # read from pyproject's package-data, the one list of them), so relviz.resources finds them in the
 # frozen app as in an installed wheel; imageio-ffmpeg's ffmpeg comes with its hook. The window's
-# translations go beside relviz/gui/i18n.py with their .qm built now (the app has no lrelease).
+# translations go beside relviz/gui/i18n.py with their .qm built now from the .ts (the app has no
+# lrelease), not copied from the checkout.
 import subprocess
 import sys
 import tomllib
@@ -26,6 +27,7 @@ resources = [  # file by file, each in its own sub-folder (lessons/fr/ must not 
     for package, folder in folders.items()
     for pattern in setuptools_config["package-data"][package]
     for path in sorted((ROOT / folder).glob(pattern))
+    if path.suffix != ".qm"  # the window's .qm: built below from the .ts, now
 ]
 resources.append((str(ROOT / "LICENSE"), "."))
 compiled = Path(workpath) / "translations"  # noqa: F821 (workpath: set by PyInstaller)

@@ -156,8 +156,11 @@ def test_the_wheel_renders_in_a_fresh_environment_outside_the_repository(built, 
     with Image.open(work / "x.png") as image:
         assert not is_blank(np.asarray(image.convert("RGB")))
     assert (bin_dir / "relviz-app").exists()
-    env["XDG_CACHE_HOME"] = str(tmp_path / "cache")  # the French window's .qm, built by the wheel's lrelease
-    qm = subprocess.run([bin_dir / "python", "-c", "from relviz.gui.i18n import compiled_translation; "
-                         "print(compiled_translation('fr'))"], cwd=work, env=env, capture_output=True, text=True)
+    (tmp_path / "no-cache").write_text("")  # a cache folder that cannot be made: the wheel's .qm needs none
+    env["XDG_CACHE_HOME"] = str(tmp_path / "no-cache")
+    qm = subprocess.run([bin_dir / "python", "-c", "from relviz.gui.i18n import compiled_translation, loads; "
+                         "print(compiled_translation('fr'), loads(compiled_translation('fr')))"],
+                        cwd=work, env=env, capture_output=True, text=True)
     assert qm.returncode == 0, qm.stderr[-2000:]
-    assert Path(qm.stdout.strip()).is_relative_to(tmp_path / "cache") and Path(qm.stdout.strip()).stat().st_size > 0
+    path, loaded = qm.stdout.split()
+    assert "site-packages" in Path(path).parts and loaded == "True"  # the .qm shipped in the wheel

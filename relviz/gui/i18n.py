@@ -4,9 +4,11 @@ Every user-visible string in relviz/gui is written in English inside ``self.tr("
 or ``translate("Context", "…")`` (elsewhere), with ``{name}`` placeholders filled by ``str.format``
 after translation. ``pyside6-lupdate`` gathers them into ``relviz/gui/translations/relviz_<lang>.ts``
 (``python -m relviz.gui.i18n update``); a translator fills the .ts (Qt Linguist or any editor); it is
-built to the binary .qm Qt loads by ``pyside6-lrelease``: once, at the first start in that language,
-into the user's cache folder (a pip or source install), or when the app is built
-(packaging/build_app.py puts the .qm beside the .ts). Qt's own words (OK, Cancel, the file dialogs)
+built to the binary .qm Qt loads by ``pyside6-lrelease`` (``python -m relviz.gui.i18n release``), which
+is kept beside the .ts in the repository and so ships in the sdist and the wheel (a test checks that
+it holds the .ts's translations); the app builds its own when it is built (packaging/relviz.spec). So
+a start needs neither lrelease nor a writable cache. A .ts with no .qm beside it (a language being
+added) is built into the user's cache folder at its first start. Qt's own words (OK, Cancel, the file dialogs)
 come from Qt's qtbase_<lang>.qm. Numbers a person reads use the language's decimal sign (``number``).
 """
 
@@ -60,25 +62,43 @@ def qt_tool(name: str) -> str:
 
 
 def compiled_translation(language: str) -> Path:
-    """The .qm of ``language``: the one built beside its .ts (the app), or one built now from the .ts
-    into the user's cache folder, named by the .ts's hash so that an edited .ts is built again."""
+    """The .qm of ``language``: the one shipped beside its .ts, or, where there is none, one built
+    now from the .ts into the user's cache folder, named by the .ts's hash so that an edited .ts is
+    built again. A build that leaves no loadable .qm (a full disk: 0 bytes) is not put in place, and a
+    cached .qm that does not load is built again."""
     source = TRANSLATIONS / f"relviz_{language}.ts"
     beside = source.with_suffix(".qm")
-    if beside.is_file() and beside.stat().st_mtime >= source.stat().st_mtime:
+    if beside.is_file() and beside.stat().st_size > 0:
         return beside
     digest = hashlib.sha256(source.read_bytes()).hexdigest()[:16]
     cache = Path(QStandardPaths.writableLocation(QStandardPaths.StandardLocation.GenericCacheLocation) or
                  Path.home() / ".cache") / "relviz" / "translations"
     target = cache / f"relviz_{language}-{digest}.qm"
-    if not target.is_file():
+    if not loads(target):
         cache.mkdir(parents=True, exist_ok=True)
         partial = target.with_suffix(f".{os.getpid()}.part")
-        done = subprocess.run([qt_tool("lrelease"), "-silent", str(source), "-qm", str(partial)],
-                              capture_output=True, text=True)
-        if done.returncode != 0 or not partial.is_file():
-            raise OSError(f"lrelease could not build {source.name}: {(done.stderr or done.stdout).strip()}")
-        os.replace(partial, target)
+        try:
+            release(source, partial)
+            if not loads(partial):
+                raise OSError(f"lrelease left no loadable {partial} ({partial.stat().st_size} bytes): "
+                              "is the disk full?")
+            os.replace(partial, target)
+        finally:
+            partial.unlink(missing_ok=True)
     return target
+
+
+def release(source: Path, qm: Path) -> None:
+    """Build ``qm`` from the .ts ``source`` with lrelease; OSError saying why where it cannot."""
+    done = subprocess.run([qt_tool("lrelease"), "-silent", str(source), "-qm", str(qm)],
+                          capture_output=True, text=True)
+    if done.returncode != 0 or not qm.is_file():
+        raise OSError(f"lrelease could not build {source.name}: {(done.stderr or done.stdout).strip()}")
+
+
+def loads(qm: Path) -> bool:
+    """Whether ``qm`` is a .qm file Qt loads (not missing, not empty, not cut short)."""
+    return qm.is_file() and qm.stat().st_size > 0 and QTranslator().load(str(qm))
 
 
 def install_translators(app: QCoreApplication, language: str) -> str:
@@ -144,7 +164,18 @@ def translated_sources() -> list[str]:
     return sorted(str(path) for path in window | speaking)
 
 
+def release_all() -> None:
+    """Build every translations/relviz_<lang>.qm from its .ts (after editing a .ts; the tests check
+    that the .qm holds the .ts's translations)."""
+    for ts in sorted(TRANSLATIONS.glob("relviz_*.ts")):
+        release(ts, ts.with_suffix(".qm"))
+
+
 if __name__ == "__main__":
-    if sys.argv[1:] != ["update"]:
-        sys.exit("usage: python -m relviz.gui.i18n update")
-    update_sources()
+    if sys.argv[1:] == ["update"]:  # gather the strings again, then build the .qm
+        update_sources()
+        release_all()
+    elif sys.argv[1:] == ["release"]:
+        release_all()
+    else:
+        sys.exit("usage: python -m relviz.gui.i18n update|release")
