@@ -194,7 +194,7 @@ def test_a_scene_that_validates_draws_and_one_that_cannot_names_its_field(render
 # -- just outside the ranges ------------------------------------------------------------------
 
 @st.composite
-def out_of_range_values(draw, keys=tuple(sorted(FIELDS))) -> tuple[str, object]:
+def out_of_range_values(draw, keys=tuple(sorted(FIELDS))) -> tuple[str, object]:  # noqa: B008 (a tuple, once)
     """A dotted key (one of ``keys``) and a value its field must refuse."""
     key = draw(st.sampled_from(keys))
     spec = FIELDS[key]

@@ -498,7 +498,8 @@ def _hyperbolic(number: int, r_p: float, panel_size) -> Figure:
     v_inf = math.ceil(threshold * 1000.0) / 1000.0  # the next 0.001 c above the threshold
     return _fly_by(number, f"Pseudo-hyperbolic orbit, periastron {r_p:g} M, v∞ = {v_inf:.3f} c",
                    {"motion": "hyperbolic", "r_periastron": r_p, "v_infinity": v_inf}, _parabolic_far_tau(),
-                   {"r_periastron": r_p, "threshold_v_infinity": threshold, "v_infinity": v_inf}, BETELGEUSE, panel_size)
+                   {"r_periastron": r_p, "threshold_v_infinity": threshold, "v_infinity": v_inf}, BETELGEUSE,
+                   panel_size)
 
 
 def figure_14(panel_size):

@@ -59,7 +59,8 @@ def title_lines(figure: Figure, panel_size: tuple[int, int] = DEFAULT_PANEL_SIZE
     """The figure's title as layout wraps it over the figure's width."""
     width = (figure.view_size or panel_size)[0]
     gap = tag_style(panel_size[1])[0]
-    return wrap_text(figure_title(figure), title_font(panel_size[1]), figure.columns * width + (figure.columns - 1) * gap)
+    return wrap_text(figure_title(figure), title_font(panel_size[1]),
+                     figure.columns * width + (figure.columns - 1) * gap)
 
 
 def figure_title(figure: Figure) -> str:

@@ -287,7 +287,7 @@ class SceneRenderer:
         black = sky_is_black(scene)
         start, cpu_start = time.perf_counter(), time.thread_time()
         if scene.sky.stars or not black:
-            view.table  # built (and cached) on first use, so that table_ms is the per-frame table cost
+            view.table  # noqa: B018 built (and cached) on first use, so that table_ms is the per-frame table cost
             self._upload_table(view)
         table_done = time.perf_counter()
         sky = None if black else self._sky_program(scene, **({"LINEAR_OUTPUT": True} if padded else {}))

@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from relviz.physics.camera import pixel_to_direction
-from relviz.physics.spacetime import aberrate, lorentz_factor
+from relviz.physics.spacetime import aberrate
 from relviz.view import View
 
 FLOAT32_ROUNDOFF = 2.0**-24

@@ -183,4 +183,5 @@ def term_html(term: str, language: str = "en") -> str:
     """A glossary entry of ``language`` (its term's name, as glossary_term gives it) as HTML: the term
     in bold, then its meaning."""
     entry = next(entry for entry in TERMS[language].values() if entry.name == term)
-    return keep_together(f"<b>{html.escape(term, quote=False)}</b>{COLON[language]}{html.escape(entry.definition, quote=False)}")
+    return keep_together(f"<b>{html.escape(term, quote=False)}</b>{COLON[language]}"
+                         f"{html.escape(entry.definition, quote=False)}")

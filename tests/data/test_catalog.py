@@ -117,7 +117,7 @@ def test_galactic_plane_is_the_bright_band_and_the_poles_are_dark():
     rotation = galactic_to_equatorial()
     longitude = np.radians(np.arange(0.0, 360.0, 1.0))
 
-    def band(latitude_deg, sky_transform=np.eye(3)):
+    def band(latitude_deg, sky_transform=np.eye(3)):  # noqa: B008 (never changed in place)
         """Panorama along a galactic latitude circle, optionally with the sky mis-oriented."""
         b = np.radians(latitude_deg)
         galactic = np.stack([np.cos(b) * np.cos(longitude), np.cos(b) * np.sin(longitude),

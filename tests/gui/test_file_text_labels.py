@@ -35,7 +35,8 @@ def plain_twin(label):
 
 
 @pytest.mark.parametrize("markup", ["<img src='{picture}' width=3000 height=3000>", "<h1>Opened fine.</h1><!--"])
-def test_a_key_from_a_shared_png_shows_as_its_characters_in_the_status_bar(window, qtbot, tmp_path, light_scene, markup):
+def test_a_key_from_a_shared_png_shows_as_its_characters_in_the_status_bar(window, qtbot, tmp_path, light_scene,
+                                                                             markup):
     picture = tmp_path / "local.png"
     Image.fromarray(np.full((64, 64, 3), 255, np.uint8)).save(picture)
     key = markup.format(picture=picture)

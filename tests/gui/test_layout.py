@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import pytest
 from PySide6.QtCore import QPoint, QRect
-from PySide6.QtWidgets import QAbstractButton, QApplication, QDockWidget, QGroupBox, QComboBox, QLabel, QStyle, QStyleOptionComboBox, QTabBar, QWidget
+from PySide6.QtWidgets import (QAbstractButton, QApplication, QComboBox, QDockWidget, QGroupBox, QLabel, QStyle,
+                               QStyleOptionComboBox, QTabBar, QWidget)
 
 from gui_helpers import destroy_now
 from relviz.gui.i18n import install_translators
@@ -128,7 +129,8 @@ def cut_texts(window, behind=()) -> list[str]:
                 tab, text = widget.tabRect(index), widget.tabText(index)
                 need = fm.horizontalAdvance(text) + space  # what QTabBar asks for an unelided tab
                 if tab.width() < need or tab.left() < 0 or tab.right() >= widget.width():
-                    found.append(f'tab "{text}": needs {need} px, has {tab.width()} from {tab.left()} in {widget.width()}')
+                    found.append(f'tab "{text}": needs {need} px, has {tab.width()} from {tab.left()} '
+                                 f'in {widget.width()}')
             continue
         else:
             continue

@@ -204,7 +204,8 @@ def test_the_lessons_in_french(window):
     panel.set_language("fr")
     assert panel.chooser.itemText(0) == "Bienvenue : un trou noir devant la Voie lactée"
     assert panel.step_title.text().endswith("La déviation de la lumière") and panel.step_index == 1
-    assert shown_text(panel.text).startswith("La lumière suit maintenant") and 'href="glossary:silhouette"' in panel.text.text()
+    assert shown_text(panel.text).startswith("La lumière suit maintenant")
+    assert 'href="glossary:silhouette"' in panel.text.text()
     panel.text.linkActivated.emit("glossary:silhouette")
     assert panel.term.isVisibleTo(panel) and panel.term.text().startswith("<b>silhouette</b>\u00a0: Les directions")
     assert panel.questions[1].prompt.text().startswith("Question 2. De quelle distance")

@@ -222,7 +222,8 @@ def test_the_caption_covers_at_most_a_quarter_of_the_view_on_every_step(qtbot, p
             window.lesson_panel.show_step(index) if window.lesson_panel.lesson.name == name \
                 else window.lesson_panel.show_lesson(name, index)
             caption = window.view_area.caption
-            assert caption.isVisible() and step.caption and keep_together(escape(step.caption)) in caption.text(), (name, index)
+            assert caption.isVisible() and step.caption, (name, index)
+            assert keep_together(escape(step.caption)) in caption.text(), (name, index)
             share = caption.width() * caption.height() / (view.width() * view.height())
             assert share <= 0.25, (name, index + 1, share)
             assert caption.heightForWidth(caption.width()) <= caption.height(), (name, index + 1)  # not cut

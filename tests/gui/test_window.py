@@ -93,7 +93,8 @@ def test_lessons_step_forward_and_back_and_play_their_animation(window):
     assert window.model.scene == lesson.steps[0].scene and not panel.previous_button.isEnabled()
     panel.next_button.click()
     assert window.model.scene == lesson.steps[1].scene
-    assert panel.step_title.text().startswith("Step 2 of") and panel.text.text() == narration_html(lesson.steps[1].text, link_colour=LINK_COLOUR)
+    assert panel.step_title.text().startswith("Step 2 of")
+    assert panel.text.text() == narration_html(lesson.steps[1].text, link_colour=LINK_COLOUR)
     panel.show_step(len(lesson.steps) - 1)
     animation = lesson.steps[-1].animation
     assert panel.play_button.isVisible() and not panel.next_button.isEnabled()
@@ -317,7 +318,7 @@ def test_paint_never_raises_and_says_why_once(qtbot, window, monkeypatch):
     for _ in range(3):
         window.viewport.update()
         count = len(calls)
-        qtbot.waitUntil(lambda: len(calls) > count, timeout=20000)
+        qtbot.waitUntil(lambda count=count: len(calls) > count, timeout=20000)
     assert len(failures) == 1 and "the shader exploded" in failures[0]
     assert "the shader exploded" in window.message.text()
     monkeypatch.undo()

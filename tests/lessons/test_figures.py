@@ -329,7 +329,8 @@ def test_fig11_third_view_shows_the_first_ghost_of_the_disc_as_a_large_band(rend
     assert deg(static_ring(30.0, 2 * math.pi)) < from_hole < deg(static_ring(30.0, math.pi))
     # the ring 2π's row: the band's rows are above it (its distance outside the edge, scaled by the view)
     edge_row = 0.75 * h  # the zooms put the edge a quarter of the height below the centre
-    ring_row = edge_row - (static_ring(30.0, 2 * math.pi) - synge(30.0)) / math.radians(figure.numbers["fov_deg"][2]) * w
+    ring_row = edge_row - ((static_ring(30.0, 2 * math.pi) - synge(30.0))
+                           / math.radians(figure.numbers["fov_deg"][2]) * w)
     profile = render(third, MARK_PANEL_SIZE).astype(float).mean(axis=-1)[:, w // 4: 3 * w // 4].mean(axis=1)
     order_1 = profile[: int(ring_row)]
     bright = np.flatnonzero(order_1 > order_1.max() / 2)

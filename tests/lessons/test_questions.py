@@ -10,7 +10,6 @@ place three tolerances away refused. The format's errors name their field.
 from __future__ import annotations
 
 import math
-from functools import cache
 
 import numpy as np
 import pytest
@@ -61,7 +60,8 @@ NUMERIC = {
     (L03, 2, 1): (lambda: Look(scene(L03, 2)).edge(), 0),
     (L03, 3, 1): (lambda: brentq(lambda r: static_shift(L03, 3, r) ** -4 - 100.0, 2.01, 3.0), 3),
     (L04, 2, 1): (lambda: Look(scene(L04, 2)).at(30.0, 90.0)[2], 2),
-    (L05, 1, 1): (lambda: Look(scene(L05, 1)).image(star(32548), 0)[0] + Look(scene(L05, 1)).image(star(32548), 1)[0], 1),
+    (L05, 1, 1): (lambda: Look(scene(L05, 1)).image(star(32548), 0)[0]
+                  + Look(scene(L05, 1)).image(star(32548), 1)[0], 1),
     (L05, 3, 1): (lambda: 3600 * (Look(scene(L05, 1)).ring(4 * math.pi) - Look(scene(L05, 1)).edge(90.0)), 1),
     (L06, 1, 1): (lambda: speed(scene(L06, 1, **{"observer.r": 10.0})), 3),
     (L06, 3, 1): (lambda: Look(scene(L06, 3)).one_plus_z(180.0) ** 4, 1),
@@ -199,7 +199,8 @@ def solved(key, task):
     width, height = SIZE  # bluest / reddest: the least / greatest 1 + z found by a search of its own
     sign = 1.0 if task.find == "bluest" else -1.0
     xs, ys = np.meshgrid(np.linspace(0, width, 161), np.linspace(0, height, 121))
-    shift = sign * np.asarray(trace_pixels(View.from_scene(look.scene), xs.ravel(), ys.ravel(), width, height).one_plus_z)
+    traced = trace_pixels(View.from_scene(look.scene), xs.ravel(), ys.ravel(), width, height)
+    shift = sign * np.asarray(traced.one_plus_z)
     shift[~np.isfinite(shift)] = np.inf  # no light: never the answer
     best = int(np.argmin(shift))
     x, y = float(xs.ravel()[best]), float(ys.ravel()[best])
@@ -251,12 +252,14 @@ BAD = [
     ('[[step.question]]\nprompt = "?"\nanswer = 2.0\nexplain = "x"', "question 1.tolerance"),
     ('[[step.question]]\nprompt = "?"\nanswer = "two"\ntolerance = 1.0\nexplain = "x"', "question 1.answer"),
     ('[[step.question]]\nprompt = ""\nanswer = 1.0\ntolerance = 1.0\nexplain = "x"', "question 1.prompt"),
-    ('[[step.question]]\nprompt = "?"\nanswer = 1.0\ntolerance = 1.0\nexplain = "x"\npredict = true', "question.predict"),
+    ('[[step.question]]\nprompt = "?"\nanswer = 1.0\ntolerance = 1.0\nexplain = "x"\npredict = true',
+     "question.predict"),
     ('[[step.question]]\nprompt = "?"\nanswer = 1.0\ntolerance = 1.0\nexplain = "x"\ncolour = 1', "question 1.colour"),
     ('[[step.task]]\nprompt = "?"\nfind = "sirius"\nhint = "h"\nexplain = "e"', "task 1.find"),
     ('[[step.task]]\nprompt = "?"\nfind = "image"\nhint = "h"\nexplain = "e"', "task 1.star"),
     ('[[step.task]]\nprompt = "?"\nfind = "image"\nstar = 999999999\nhint = "h"\nexplain = "e"', "task 1.star"),
-    ('[[step.task]]\nprompt = "?"\nfind = "edge"\nbetween = ["sky", "moon"]\nhint = "h"\nexplain = "e"', "task 1.between"),
+    ('[[step.task]]\nprompt = "?"\nfind = "edge"\nbetween = ["sky", "moon"]\nhint = "h"\nexplain = "e"',
+     "task 1.between"),
     ('[[step.task]]\nprompt = "?"\nfind = "ring"\norder = 0\nhint = "h"\nexplain = "e"', "task 1.order"),
     ('[[step.task]]\nprompt = "?"\nfind = "bluest"\ntolerance = -1\nhint = "h"\nexplain = "e"', "task 1.tolerance"),
     ('[[step.task]]\nprompt = "?"\nfind = "bluest"\nexplain = "e"', "task 1.hint"),

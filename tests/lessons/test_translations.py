@@ -14,7 +14,8 @@ import pytest
 
 from relviz.cli import main
 from relviz.teaching.glossary import GLOSSARY, TERMS, glossary_term, narration_html, term_html
-from relviz.teaching.lessons import CAPTION_MAX_CHARACTERS, LessonError, Lesson, languages, lesson_names, load_lesson, translated
+from relviz.teaching.lessons import (CAPTION_MAX_CHARACTERS, Lesson, LessonError, languages, lesson_names, load_lesson,
+                                     translated)
 
 FRENCH = lesson_names()  # all eleven lessons
 NUMBER = {"en": re.compile(r"\d+(?: \d{3})*(?:\.\d+)?"), "fr": re.compile(r"\d+(?: \d{3})*(?:,\d+)?")}

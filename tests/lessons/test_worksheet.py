@@ -192,7 +192,8 @@ def test_room_to_write_grows_with_what_the_answer_needs():
                      [q for q in step.questions if q.predict] + [q for q in step.questions if not q.predict]]
         lines = [int(value) for section in sections for kind, value in section if kind == "lines"]
         assert len(lines) == len(questions), name
-        sized += [(len(q.explain[0] if q.numeric else q.explain[q.answer]), count) for q, count in zip(questions, lines)]
+        sized += [(len(q.explain[0] if q.numeric else q.explain[q.answer]), count)
+                  for q, count in zip(questions, lines)]
     assert min(count for _, count in sized) >= MIN_LINES
     ordered = [count for _, count in sorted(sized)]
     assert ordered == sorted(ordered) and ordered[-1] > ordered[0]
@@ -254,7 +255,8 @@ def test_the_command_line_speaks_the_system_language(tmp_path, capsys, monkeypat
 
 
 def test_an_unknown_language_is_refused_in_one_line_listing_those_there_are(tmp_path, capsys):
-    for argv in (["lessons", "--language", "de"], ["worksheet", "02", "-o", str(tmp_path / "s.html"), "--language", "de"]):
+    for argv in (["lessons", "--language", "de"],
+                 ["worksheet", "02", "-o", str(tmp_path / "s.html"), "--language", "de"]):
         assert main(argv) == 2
         error = capsys.readouterr().err.strip()
         assert len(error.splitlines()) == 1 and "'de'" in error and "en, fr" in error

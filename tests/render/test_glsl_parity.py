@@ -164,7 +164,8 @@ def test_blackbody_rgb(gpu):
     rgba[:, :3] = table.rgb
     texture = gpu.texture((len(rgba), 1), 4, rgba.tobytes(), dtype="f4")
     temperature = 10 ** np.random.default_rng(4).uniform(0.5, 10.0, 256)  # beyond 1e9 K: the T⁻³ tail
-    out = evaluate(gpu, "result = vec4(blackbody_rgb(a.x), 0.0);", temperature[:, None], colour=(texture, (float(table.log10_t[0]), float(table.log10_t[-1]), float(len(rgba)))))
+    limits = (float(table.log10_t[0]), float(table.log10_t[-1]), float(len(rgba)))
+    out = evaluate(gpu, "result = vec4(blackbody_rgb(a.x), 0.0);", temperature[:, None], colour=(texture, limits))
     expected = table.rgb_at(temperature)
     assert out[:, :3] == pytest.approx(expected, rel=1e-4, abs=1e-6 * np.abs(expected).max())
 
