@@ -112,13 +112,30 @@ def style_application(app: QApplication) -> None:
     app.setStyleSheet(STYLE_SHEET)
 
 
+def name_settings(app: QApplication) -> None:
+    """The window's settings as docs/lessons.md says: ~/.config/relviz/relviz.conf on Linux (the
+    registry's Software\\relviz\\relviz on Windows). relviz 0.1.0 had no organisation name and
+    kept them in ~/.config/Unknown Organization/relviz.conf: a student's progress there is carried over
+    once, where there is none yet."""
+    from PySide6.QtCore import QSettings
+
+    app.setApplicationName("relviz")
+    old = QSettings(QSettings.defaultFormat(), QSettings.Scope.UserScope, "Unknown Organization", "relviz")
+    app.setOrganizationName("relviz")
+    new = QSettings()
+    if not new.allKeys() and old.allKeys():
+        for key in old.allKeys():
+            new.setValue(key, old.value(key))
+        new.sync()
+
+
 def application() -> QApplication:
     """The QApplication, created with the OpenGL format and styled (or the existing one)."""
     app = QApplication.instance()
     if app is None:
         configure_opengl()
         app = QApplication(sys.argv[:1])
-        app.setApplicationName("relviz")
+        name_settings(app)
     style_application(app)
     return app
 

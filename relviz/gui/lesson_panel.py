@@ -15,7 +15,7 @@ import html
 import re
 import sys
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QSettings, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QLocale, QSettings, Qt, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QButtonGroup,
@@ -216,7 +216,7 @@ class QuestionBox(AskingBox):
     def check(self) -> Verdict:
         """Judge what is entered or chosen, show the outcome, and announce it."""
         given = self.number.text() if self.question.numeric else self.choices.checkedId()
-        verdict = self.question.judge(given if given != -1 else None)
+        verdict = self.question.judge(given if given != -1 else None, QLocale().decimalPoint())
         self.outcome.setText(verdict_text(verdict))
         self.outcome.setProperty("right", verdict.right)
         self.outcome.show()

@@ -14,6 +14,7 @@ import dataclasses
 import math
 import numbers
 import re
+import unicodedata
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +44,11 @@ LEVELS = ("university", "school")
 """Whom a lesson speaks to (its ``level``, the first by default): the chooser groups the lessons by it."""
 STEP_KEYS = ("title", "caption", "labels", "text", "set", "animate")
 CAPTION_MAX_CHARACTERS = 140  # one or two lines of the presenting caption at 1024×768
+
+
+def shown_characters(text: str) -> int:
+    """The characters a reader counts: "é" written as e and a combining accent is one, not two."""
+    return sum(1 for character in unicodedata.normalize("NFC", text) if not unicodedata.combining(character))
 ASKING_KEYS = ("teacher", "question", "task")  # what a step asks of the student: read by _asking
 ANIMATE_KEYS = ("key", "from", "to", "seconds")
 MAX_ANIMATION_SECONDS = 600.0
@@ -488,8 +494,9 @@ class _LessonReader:
     def _caption(self, table: Mapping[str, Any], number: int) -> str:
         """The step's presenting caption: a non-empty string of at most CAPTION_MAX_CHARACTERS."""
         caption = self._text(table, "caption", number, words=False)
-        if len(caption) > CAPTION_MAX_CHARACTERS:
-            raise self.error(f"at most {CAPTION_MAX_CHARACTERS} characters (one or two lines), got {len(caption)}",
+        if shown_characters(caption) > CAPTION_MAX_CHARACTERS:
+            raise self.error(f"at most {CAPTION_MAX_CHARACTERS} characters (one or two lines), "
+                             f"got {shown_characters(caption)}",
                              number, "caption")
         self._check_words(caption, number, "caption")
         return caption

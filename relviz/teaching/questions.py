@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import numbers
 from dataclasses import dataclass
 from typing import Any
@@ -124,14 +125,15 @@ class Question:
                     f"(±{NO_BREAK}{with_unit(self.tolerance, self.unit, written)})")
         return self.choices[self.answer]
 
-    def judge(self, given: Any) -> Verdict:
-        """Judge a choice (0-based index) or a number: right or wrong, and the explanation."""
+    def judge(self, given: Any, decimal_sign: str = ".") -> Verdict:
+        """Judge a choice (0-based index) or a number (one typed: ``typed_number`` in a language
+        whose decimal sign is ``decimal_sign``): right or wrong, and the explanation."""
         if not self.numeric:
             if isinstance(given, bool) or not isinstance(given, int) or not 0 <= given < len(self.choices):
                 return Verdict(False, "Choose one of the answers.")
             right = given == self.answer
             return Verdict(right, "Right." if right else "Not quite.", self.explain[given])
-        value = _number(given)
+        value = typed_number(given, decimal_sign) if isinstance(given, str) else _number(given)
         if value is None:
             return Verdict(False, "Give a number in {unit}." if self.unit else "Give a number.",
                            values=(("unit", self.unit),))
@@ -362,13 +364,26 @@ def _string(table: dict, key: str, where: str) -> str:
     return value.strip()
 
 
+_GROUP_SPACE = re.compile(r"(?<=\d)[ \u00a0\u202f\u2009](?=\d{3}(?!\d))")  # 34 900, 1 000 000
+_COMMA_GROUPS = re.compile(r"[-+]?\d{1,3}(,\d{3})+(\.\d*)?")  # 34,900 and 1,234.5 where the point is decimal
+
+
+def typed_number(text: str, decimal_sign: str = ".") -> float | None:
+    """A number as a student types it, or None: digits grouped by spaces ("34 900"), a minus sign
+    "−", the decimal sign of the window's language or a point; where that sign is a point, commas
+    grouping thousands ("34,900" is 34900, not 34.9), any other comma a decimal one ("3,5")."""
+    text = _GROUP_SPACE.sub("", text.strip().replace("−", "-"))
+    if decimal_sign == "." and _COMMA_GROUPS.fullmatch(text):
+        text = text.replace(",", "")
+    try:
+        return _number(float(text.replace(",", ".")))
+    except ValueError:
+        return None
+
+
 def _number(value: Any) -> float | None:
-    """A finite float, or None for a non-number, a bool, NaN or ±inf (a string is parsed)."""
-    if isinstance(value, str):
-        try:
-            value = float(value.replace("−", "-").replace(",", ".").strip())
-        except ValueError:
-            return None
+    """A finite float, or None for a non-number (a string too: a lesson writes numbers as numbers),
+    a bool, NaN or ±inf."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         return None
     number = float(value)

@@ -251,11 +251,21 @@ def worksheet_html(lesson: Lesson, answers: bool, render: Render, language: str 
             body.append(f'<p class="teacher">{said["teacher"]}{said["colon"]} {_text(step.teacher)}</p>')
         sections.append("".join(body) + "</section>")
     copy = said["answers"] if answers else said["sheet"]
-    return (f'<!DOCTYPE html>\n<html lang="{html.escape(language)}"><head><meta charset="utf-8">'
+    return without_controls(f'<!DOCTYPE html>\n<html lang="{html.escape(language)}"><head><meta charset="utf-8">'
             f"<title>{html.escape(lesson.title)} ({copy})</title><style>{STYLE}</style></head><body>"
             f"<h1>{_text(lesson.title)}</h1><p><i>relviz {copy}.</i> {_text(lesson.summary)}</p>"
             f"<p>{said['name']}{said['colon']} ____________________ &nbsp; {said['date']}{said['colon']} __________</p>"
             + "\n".join(sections) + "</body></html>\n")
+
+
+CONTROLS = dict.fromkeys([*range(0x00, 0x09), 0x0B, 0x0C, *range(0x0E, 0x20), *range(0x7F, 0xA0)])
+"""The control characters HTML forbids (all of C0 but tab, line feed and carriage return; DEL; C1)."""
+
+
+def without_controls(page: str) -> str:
+    """The page without the control characters a lesson's text may hold (NUL, BEL…): a browser shows
+    them as boxes or stops reading there."""
+    return page.translate(CONTROLS)
 
 
 # -- pictures for print ---------------------------------------------------------------------

@@ -128,3 +128,30 @@ def test_a_settings_file_that_cannot_be_written_is_said_once(qapp, light_scene, 
     assert len(warnings) == 1 and "cannot be saved" in warnings[0] and QSettings().fileName() in warnings[0]
     assert panel.progress.lessons[panel.names[0]].steps == {0, 1}  # kept while the window is open
     destroy_now(panel)
+
+
+def test_the_settings_are_where_the_docs_say_and_an_older_relvizs_are_carried_over(qapp):
+    """docs/lessons.md: ~/.config/relviz/relviz.conf; relviz 0.1.0 wrote ~/.config/Unknown Organization/."""
+    from pathlib import Path
+
+    from relviz.gui.app import name_settings
+    from relviz.gui.lesson_panel import PROGRESS_KEY
+
+    organisation, application = qapp.organizationName(), qapp.applicationName()
+    try:
+        qapp.setOrganizationName("")
+        qapp.setApplicationName("relviz")
+        QSettings().setValue(PROGRESS_KEY, seen("00_welcome", 2).to_json())
+        QSettings().sync()
+        old = Path(QSettings().fileName())
+        assert old.parent.name == "Unknown Organization"
+        name_settings(qapp)
+        new = Path(QSettings().fileName())
+        assert new.parent.name == "relviz" and new.stem == "relviz"
+        assert Progress.parse(QSettings().value(PROGRESS_KEY)) == seen("00_welcome", 2)
+        QSettings().setValue(PROGRESS_KEY, Progress().to_json())
+        name_settings(qapp)  # once: the new settings are not overwritten again
+        assert Progress.parse(QSettings().value(PROGRESS_KEY)) == Progress()
+    finally:
+        qapp.setOrganizationName(organisation)
+        qapp.setApplicationName(application)
