@@ -346,32 +346,112 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {printable_line(message)}\n")
 
 
+class _HelpWithDefaults(argparse.HelpFormatter):
+    """Each option's help ends with its default where it has one and does not say it already."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        default = action.default
+        if (default is None or default is False or default == argparse.SUPPRESS or "default" in text
+                or action.nargs == 0
+                or isinstance(default, list) or not action.option_strings):
+            return text
+        if isinstance(default, tuple) and len(default) == 2:  # a size
+            shown = f"{default[0]}x{default[1]}"
+        else:
+            shown = str(default).replace("%", "%%")
+        return f"{text} (default: {shown})" if text else f"default: {shown}"
+
+
+def versions() -> str:
+    """relviz's version and what a bug report needs: Python, Qt, OpenGL (an offscreen context's
+    version and renderer, or why there is none), numpy, scipy, moderngl and the platform."""
+    import platform
+    from importlib import metadata
+
+    def version(distribution: str) -> str:
+        try:
+            return metadata.version(distribution)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+
+    try:
+        from PySide6 import QtCore
+
+        qt = f"{QtCore.qVersion()} (PySide6 {version('PySide6-Essentials')})"
+    except ImportError as error:
+        qt = f"unavailable ({error})"
+    try:
+        from relviz.render.context import standalone_context
+
+        context = standalone_context()
+        try:
+            gl = f"{context.info['GL_VERSION']} ({context.info['GL_RENDERER']})"
+        finally:
+            context.release()
+    except Exception as error:  # noqa: BLE001 - no context is an answer here, not an error
+        gl = f"unavailable ({printable_line(str(error))[:200]})"
+    return "\n".join([f"relviz {__version__}",
+                      f"Python {platform.python_version()} ({sys.executable})",
+                      f"Qt {qt}", f"OpenGL {gl}",
+                      f"numpy {version('numpy')}, scipy {version('scipy')}, moderngl {version('moderngl')}, "
+                      f"mpmath {version('mpmath')}",
+                      f"{platform.platform()}"])
+
+
+class _Versions(argparse.Action):
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        try:
+            to_stdout(versions())
+        except BrokenPipeError:
+            pass
+        except OSError as error:
+            parser.exit(2, f"relviz: {error}\n")
+        parser.exit()
+
+
+class _SubParser(_Parser):
+    """A subcommand's parser: its help ends each option with its default."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpWithDefaults)
+        super().__init__(*args, **kwargs)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="relviz", description="See relativity near a Schwarzschild black hole.")
-    parser.add_argument("--version", action="version", version=f"relviz {__version__}")
-    commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+    parser = _Parser(prog="relviz", description="See relativity near a Schwarzschild black hole.",
+                     formatter_class=_HelpWithDefaults)
+    parser.add_argument("--version", action=_Versions,
+                        help="relviz's version, and Python's, Qt's, OpenGL's, numpy's and scipy's (for a bug report)")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_SubParser)
 
     p = commands.add_parser("probe", help="where one ray comes from, and how it arrives (JSON with --json)")
-    p.add_argument("--observer", required=True, choices=("static", "free-fall", "circular"))
+    p.add_argument("--observer", required=True, choices=("static", "free-fall", "circular"),
+                   help="the observer's motion")
     p.add_argument("--r", required=True, type=float, help="radius in units of M")
     p.add_argument("--look", required=True, type=float, help="degrees from the outward radial direction")
     p.add_argument("--around", default=0.0, type=float,
                    help="degrees about the radial axis, 0 toward the direction of motion")
-    p.add_argument("--spacetime", default="collapse", choices=("collapse", "maximal"))
-    p.add_argument("--method", default="exact", choices=("exact", "naive"))
+    p.add_argument("--spacetime", default="collapse", choices=("collapse", "maximal"),
+                   help="a collapsed star's spacetime or the maximally extended one (a white hole, another sky)")
+    p.add_argument("--method", default="exact", choices=("exact", "naive"),
+                   help="the exact ray tracing or the naive (flat-space) one")
     p.add_argument("--json", action="store_true", help="one JSON object")
     p.set_defaults(run=_probe)
 
     p = commands.add_parser("render", help="render a scene to a PNG that carries the scene")
     _add_scene_arguments(p)
     p.add_argument("-o", "--output", required=True, type=_png_output, help="PNG to write (it carries the scene)")
-    p.add_argument("--size", type=parse_size, default=(1024, 768), metavar="WxH")
+    p.add_argument("--size", type=parse_size, default=(1024, 768), metavar="WxH", help="image size")
     p.set_defaults(run=_render)
 
     p = commands.add_parser("bench", help="speed against error: frame times and the accuracy of each method")
-    p.add_argument("--size", type=parse_size, default=(1024, 1024), metavar="WxH")
+    p.add_argument("--size", type=parse_size, default=(1024, 1024), metavar="WxH", help="frame size")
     p.add_argument("--frames", type=_count(10_000), default=15, metavar="N", help="frames to time (default 15)")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="one JSON object")
     p.set_defaults(run=_bench)
 
     p = commands.add_parser("gui", help="open the window (what relviz does without a command)")
@@ -454,6 +534,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--only", metavar="N,N", help="figure numbers (default: all)")
     p.add_argument("--size", type=parse_size, metavar="WxH", help="size of each view (default 480x360)")
     p.set_defaults(run=_figures)
+    for listed in commands._choices_actions:  # each command's --help starts with its one line
+        command = commands.choices[listed.dest]
+        if command.description is None:
+            command.description = listed.help[0].upper() + listed.help[1:] + "."
     return parser
 
 

@@ -164,3 +164,39 @@ def test_the_wheel_renders_in_a_fresh_environment_outside_the_repository(built, 
     assert qm.returncode == 0, qm.stderr[-2000:]
     path, loaded = qm.stdout.split()
     assert "site-packages" in Path(path).parts and loaded == "True"  # the .qm shipped in the wheel
+
+
+def test_version_says_what_a_bug_report_needs(capsys):
+    import numpy
+    from PySide6 import QtCore
+
+    with pytest.raises(SystemExit) as done:
+        from relviz.cli import build_parser
+
+        build_parser().parse_args(["--version"])
+    assert done.value.code == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == f"relviz {relviz.__version__}"
+    said = "\n".join(lines)
+    assert f"Qt {QtCore.qVersion()}" in said and f"numpy {numpy.__version__}" in said
+    assert re.search(r"^OpenGL (\d+\.\d+|unavailable)", said, re.MULTILINE)
+
+
+def test_every_command_has_a_one_line_description_and_every_option_its_default(capsys):
+    import argparse
+
+    from relviz.cli import build_parser
+
+    parser = build_parser()
+    commands = next(action for action in parser._actions if isinstance(action, argparse._SubParsersAction))
+    assert len(commands.choices) >= 9
+    for name, command in commands.choices.items():
+        assert main([name, "--help"]) == 0
+        shown = capsys.readouterr().out
+        assert command.description and " ".join(command.description.split()) in " ".join(shown.split()), name
+        for action in command._actions:
+            if action.option_strings and action.help != argparse.SUPPRESS and action.nargs != 0:
+                assert action.help, f"{name} {action.option_strings[0]} has no help"
+                if action.default is not None and not action.required:
+                    assert "default" in command._get_formatter()._get_help_string(action), \
+                        f"{name} {action.option_strings[0]}: its default {action.default!r} is not said"
