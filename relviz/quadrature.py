@@ -11,8 +11,17 @@ def _to_periastron(e1, e2, e3, upper):
     return mpmath.quad(f, pts)
 
 
+def _polyroots(ascending, **options):
+    """mpmath.polyroots of coefficients in ascending powers: mpmath 1.4 takes them so (``asc=True``;
+    descending is deprecated there), 1.3 only descending."""
+    try:
+        return mpmath.polyroots(ascending, asc=True, **options)
+    except TypeError:  # mpmath 1.3: no asc
+        return mpmath.polyroots(ascending[::-1], **options)
+
+
 def _real_roots(beta, dps):
-    roots = mpmath.polyroots([2, -1, 0, beta], maxsteps=400, extraprec=200)
+    roots = _polyroots([beta, 0, -1, 2], maxsteps=400, extraprec=200)  # 2u³ − u² + β
     tiny = mpmath.mpf(10) ** (-dps + 8)
     return roots, sorted(mpmath.re(z) for z in roots if abs(mpmath.im(z)) < tiny), tiny
 

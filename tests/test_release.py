@@ -200,3 +200,17 @@ def test_every_command_has_a_one_line_description_and_every_option_its_default(c
                 if action.default is not None and not action.required:
                     assert "default" in command._get_formatter()._get_help_string(action), \
                         f"{name} {action.option_strings[0]}: its default {action.default!r} is not said"
+
+
+def test_the_high_precision_references_raise_no_deprecation_warning():
+    """mpmath 1.4 deprecates polyroots' descending coefficients (relviz.quadrature passes them ascending)."""
+    import math
+    import warnings
+
+    from relviz.quadrature import mp_deflection
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        bending = mp_deflection(1000.0, dps=20)
+    # the weak-field series 4M/b + 15πM²/4b² + 128M³/3b³, to its next term (~ 3465π/64 M⁴/b⁴)
+    assert bending == pytest.approx(4 / 1000 + 15 * math.pi / 4 / 1000**2 + 128 / 3 / 1000**3, rel=1e-7)
