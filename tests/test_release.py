@@ -99,8 +99,15 @@ def test_one_version_in_the_citation_and_the_changelog():
     citation = (ROOT / "CITATION.cff").read_text(encoding="utf-8")
     assert re.search(r'^version: "(.+)"$', citation, re.MULTILINE)[1] == relviz.__version__
     assert "doi: \"10.1142/S0218271819500421\"" in citation and "arXiv:1511.06025" in citation
-    first = re.search(r"^## (\S+)", (ROOT / "CHANGELOG.md").read_text(encoding="utf-8"), re.MULTILINE)
-    assert first[1] == relviz.__version__
+    changelog = (ROOT / "CHANGELOG.md").read_text(encoding="utf-8")
+    versions = re.findall(r"^## \[(.+?)\](?: - (\d{4}-\d{2}-\d{2}))?$", changelog, re.MULTILINE)
+    assert versions[0] == ("Unreleased", "") and versions[1][0] == relviz.__version__
+    # Keep a Changelog: every other entry dated, newest first; its six kinds of change only
+    dates = [date for _, date in versions[1:]]
+    assert all(dates) and dates == sorted(dates, reverse=True)
+    assert len(versions) == len(re.findall(r"^## ", changelog, re.MULTILINE))
+    kinds = set(re.findall(r"^### (.+)$", changelog, re.MULTILINE))
+    assert kinds and kinds <= {"Added", "Changed", "Deprecated", "Removed", "Fixed", "Security"}
     project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
     assert "version" not in project and project["dynamic"] == ["version"]
 
