@@ -221,3 +221,50 @@ def test_the_high_precision_references_raise_no_deprecation_warning():
         bending = mp_deflection(1000.0, dps=20)
     # the weak-field series 4M/b + 15πM²/4b² + 128M³/3b³, to its next term (~ 3465π/64 M⁴/b⁴)
     assert bending == pytest.approx(4 / 1000 + 15 * math.pi / 4 / 1000**2 + 128 / 3 / 1000**3, rel=1e-7)
+
+
+def load_packaging_notices():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("relviz_packaging_notices", ROOT / "packaging" / "notices.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_wheels_third_party_notices_are_generated_and_list_every_bundled_data_file():
+    """relviz/THIRD_PARTY_NOTICES.md is packaging/notices.py's output (run it after a change), and names
+    every data file the wheel carries with its licence, quoting each licence or notice in data/."""
+    notices = load_packaging_notices()
+    shipped = (ROOT / "relviz" / "THIRD_PARTY_NOTICES.md").read_text(encoding="utf-8")
+    assert shipped == notices.wheel_notices()
+    listed = {name for files, _, _, _ in notices.WHEEL_DATA for name in files}
+    data = {path.name for path in (ROOT / "data").iterdir() if path.suffix in (".npz", ".png", ".jpg", ".json")}
+    assert data and data == listed
+    for path in (ROOT / "data").glob("*"):
+        if path.name.startswith(("LICENSE", "NOTICE")):
+            assert path.read_text(encoding="utf-8").strip() in shipped, path.name
+    for name in listed:
+        assert re.search(rf"^- .*{re.escape(name)}.*Licence: \S", shipped, re.MULTILINE), name
+    tool = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]
+    assert "THIRD_PARTY_NOTICES.md" in tool["package-data"]["relviz"]
+
+
+def test_the_notices_of_installed_distributions_give_each_its_licence_and_text():
+    """What the app's notices are made of: each of relviz's dependencies with its licence and texts."""
+    notices = load_packaging_notices()
+    found = notices.bundled_distributions(["numpy", "scipy.linalg", "PySide6.QtCore", "moderngl", "PIL",
+                                           "matplotlib", "imageio_ffmpeg", "mpmath", "tomli_w", "pyqtgraph"])
+    def norm(name):
+        return re.sub(r"[-_.]+", "-", name).lower()
+
+    by_name = {norm(notices.name_of(d)): d for d in found}
+    names = set(by_name)
+    assert {"numpy", "scipy", "pyside6-essentials", "moderngl", "pillow", "matplotlib", "imageio-ffmpeg",
+            "mpmath", "tomli-w", "pyqtgraph"} <= names
+    text = notices.notices_text("0", found)
+    for distribution in found:
+        line = f"- {notices.name_of(distribution)} {distribution.version}: "
+        assert line in text and text.split(line)[1].split("\n")[0].strip(), line
+    assert "BSD" in notices.licence_of(by_name["numpy"]) and "LGPL" in notices.licence_of(by_name["pyside6-essentials"])
+    assert notices.licence_texts(by_name["numpy"]) and notices.licence_texts(by_name["moderngl"])

@@ -736,8 +736,16 @@ class MainWindow(QMainWindow):
         help_menu = self.menuBar().addMenu(self.tr("&Help"))
         help_menu.setObjectName("helpMenu")
         help_menu.addAction(self.tr("Mouse and keys")).triggered.connect(lambda: KeysHelp(self).exec())
-        help_menu.addAction(self.tr("About relviz")).triggered.connect(lambda: QMessageBox.about(
-            self, self.tr("About relviz"), self.about_text()))
+        help_menu.addAction(self.tr("About relviz")).triggered.connect(lambda: self.about_box().exec())
+
+    def about_box(self) -> QMessageBox:
+        """Help ▸ About relviz: the version and the paper; its details, the third-party notices."""
+        from relviz.notices import notices_text
+
+        box = QMessageBox(QMessageBox.Icon.Information, self.tr("About relviz"), self.about_text(),
+                          QMessageBox.StandardButton.Ok, self)
+        box.setDetailedText(notices_text())
+        return box
 
     def about_text(self) -> str:
         """Help ▸ About relviz: the version and what relviz shows, after which paper."""
