@@ -8,6 +8,8 @@
 # frozen app as in an installed wheel; imageio-ffmpeg's ffmpeg comes with its hook. The window's
 # translations go beside relviz/gui/i18n.py with their .qm built now from the .ts (the app has no
 # lrelease), not copied from the checkout.
+import os
+import re
 import subprocess
 import sys
 import tomllib
@@ -28,6 +30,7 @@ resources = [  # file by file, each in its own sub-folder (lessons/fr/ must not 
     for pattern in setuptools_config["package-data"][package]
     for path in sorted((ROOT / folder).glob(pattern))
     if path.suffix != ".qm"  # the window's .qm: built below from the .ts, now
+    and path.name != "THIRD_PARTY_NOTICES.md"  # the app's own: generated below from what it holds
 ]
 resources.append((str(ROOT / "LICENSE"), "."))
 compiled = Path(workpath) / "translations"  # noqa: F821 (workpath: set by PyInstaller)
@@ -37,6 +40,35 @@ for ts in sorted((ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts"))
     subprocess.run([qt_tool("lrelease"), "-silent", str(ts), "-qm", str(qm)], check=True)
     resources.append((str(qm), "relviz/gui/translations"))  # the .ts came with relviz.gui's package data
 
+# Qt modules and plugins relviz does not use (issue 26: 527 MiB → under 380): networking and its TLS
+# and OpenSSL, Wayland and EglFS (the app runs on X11/xcb, Windows or Cocoa; on a Wayland desktop Qt
+# uses XWayland), QML and Quick, and the Qt tools pyqtgraph could reach. The input contexts stay
+# (dead keys and compose: a French é).
+UNUSED_QT = ["PySide6.QtNetwork", "PySide6.QtQml", "PySide6.QtQuick", "PySide6.QtQuickWidgets", "PySide6.QtDBus",
+             "PySide6.QtPdf", "PySide6.QtDesigner", "PySide6.QtHelp", "PySide6.QtSql", "PySide6.QtTest",
+             "PySide6.QtXml", "PySide6.QtConcurrent", "PySide6.QtPrintSupport", "PySide6.QtUiTools",
+             "PySide6.Qt3DCore"]  # QtOpenGL stays: the live view is a QOpenGLWindow
+UNUSED_FILES = re.compile(
+    r"(libQt6(Network|Qml|Quick|Wayland|EglFS|Pdf|Designer|Sql|Test|VirtualKeyboard)[^/]*$"
+    r"|/plugins/(tls|networkinformation|wayland-[^/]*|egldeviceintegrations|sqldrivers"
+    r"|qmltooling|generic)/"
+    r"|/plugins/platforms/lib(qwayland|qeglfs|qlinuxfb|qminimalegl|qvnc|qvkkhrdisplay)[^/]*$"
+    r"|(^|/)lib(ssl|crypto)[^/]*$"
+    r"|/qml/)")
+languages = [ts.stem.removeprefix("relviz_") for ts in (ROOT / "relviz" / "gui" / "translations").glob("relviz_*.ts")]
+QT_TRANSLATION = re.compile(r"/translations/(qt[a-z_]*?)_([a-z]{2}(_[A-Z]{2})?)\.qm$")
+
+
+def kept(entry) -> bool:
+    """Whether a collected file stays in the app: not an unused Qt part, and of Qt's translations
+    only qtbase's in a language relviz speaks (relviz.gui.i18n loads nothing else)."""
+    name = "/" + entry[0].replace(os.sep, "/")
+    if UNUSED_FILES.search(name):
+        return False
+    translation = QT_TRANSLATION.search(name)
+    return translation is None or (translation[1] == "qtbase" and translation[2] in languages)
+
+
 analysis = Analysis(  # noqa: F821 (the spec's globals)
     [str(ROOT / "packaging" / "launch.py")],
     pathex=[str(ROOT)],  # relviz from this folder (an editable install hides it from the analysis)
@@ -44,9 +76,31 @@ analysis = Analysis(  # noqa: F821 (the spec's globals)
     # relviz imports its public names and subcommands by name at run time; glcontext picks its
     # platform's backend (x11/egl, wgl, darwin) the same way.
     hiddenimports=collect_submodules("relviz") + collect_submodules("glcontext"),
-    excludes=["tkinter", "pytest", "hypothesis", "colour", "IPython"],
-    noarchive=False,
+    excludes=["tkinter", "pytest", "hypothesis", "colour", "IPython", "pyqtgraph.examples", "pyqtgraph.opengl",
+              "pyqtgraph.jupyter", *UNUSED_QT],
+    # The modules as files in _internal, shared by both launchers (an archive is embedded in each:
+    # the bundled Python code was stored twice, 2 × 14 MiB).
+    noarchive=True,
 )
+analysis.binaries = [entry for entry in analysis.binaries if kept(entry)]
+analysis.datas = [entry for entry in analysis.datas if kept(entry)]
+
+# The app's third-party notices (packaging/notices.py): every distribution whose modules or
+# libraries it holds, with Python, Qt and ffmpeg; shown by Help ▸ About relviz.
+sys.path.insert(0, str(ROOT / "packaging"))
+import imageio_ffmpeg  # noqa: E402
+import notices  # noqa: E402
+from PySide6.QtCore import qVersion  # noqa: E402
+
+held = [entry[0].replace(os.sep, "/").removesuffix(".py").replace("/", ".")
+        for entry in [*analysis.pure, *analysis.binaries, *analysis.datas]]
+ffmpeg = imageio_ffmpeg.get_ffmpeg_exe()
+ffmpeg_version = subprocess.run([ffmpeg, "-version"], capture_output=True, text=True).stdout.split("\n")[0]
+notices_file = compiled / "THIRD_PARTY_NOTICES.md"
+notices_file.write_text(notices.notices_text(__version__, notices.bundled_distributions(held), notices.app_parts(
+    qVersion(), ffmpeg_version, imageio_ffmpeg.__version__, "_internal/imageio_ffmpeg/binaries/" + Path(ffmpeg).name)),
+    encoding="utf-8")
+analysis.datas.append(("relviz/THIRD_PARTY_NOTICES.md", str(notices_file), "DATA"))
 pyz = PYZ(analysis.pure)  # noqa: F821
 
 

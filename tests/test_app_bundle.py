@@ -8,6 +8,7 @@ Needs PyInstaller (`pip install ".[app]"`; .ci/run installs it) and ~5 minutes o
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -120,3 +121,37 @@ def test_the_windowed_launcher_runs_without_standard_streams(app, tmp_path):
     done = subprocess.run(["bash", "-c", command, str(app / f"relviz-app{EXE}")], cwd=tmp_path, env=clean_env(),
                           timeout=300)
     assert done.returncode == 0 and read_png_scene(tmp_path / "x.png").to_dict() == opening_scene().to_dict()
+
+
+def test_the_app_is_at_most_380_mib_with_one_copy_of_its_code_and_qts_french_only(app):
+    sys.path.insert(0, str(ROOT / "packaging"))
+    from build_app import folder_bytes
+
+    size = folder_bytes(app)
+    print(f"the app: {size / 2**20:.0f} MiB")
+    assert size <= 380 * 2**20, f"{size / 2**20:.0f} MiB"
+    internal = app / "_internal"
+    launchers = [app / f"relviz{EXE}", app / f"relviz-app{EXE}"]
+    assert all(path.stat().st_size < 8 * 2**20 for path in launchers)  # the code is in _internal, once
+    translations = {path.name for path in internal.rglob("translations/qt*.qm")}
+    assert translations <= {"qtbase_fr.qm"}
+    unused = [path.name for path in internal.rglob("*") if path.name.startswith(("libQt6Network", "libqwayland",
+                                                                                   "libqeglfs", "libssl", "libcrypto"))]
+    assert not unused, unused
+
+
+def test_the_apps_notices_list_every_distribution_it_holds_with_its_licence(app):
+    from importlib import metadata
+
+    text = (app / "_internal" / "relviz" / "THIRD_PARTY_NOTICES.md").read_text(encoding="utf-8")
+    owners = metadata.packages_distributions()
+    held = {name for path in (app / "_internal").iterdir()
+            for name in owners.get(path.name.split(".")[0].removesuffix(".py"), ()) if name != "relviz"}
+    assert {"numpy", "scipy", "moderngl"} <= {name.lower() for name in held}
+    for name in held:
+        distribution = metadata.distribution(name)
+        line = re.search(rf"^- {re.escape(distribution.metadata['Name'])} {re.escape(distribution.version)}: (.+)$",
+                         text, re.MULTILINE)
+        assert line and line[1].strip(), f"{name} is in the app but not in its notices"
+    for part in ("## Python", "## Qt", "LGPL", "## ffmpeg", "GPL", "d3-celestial", "Mellinger"):
+        assert part in text, part
