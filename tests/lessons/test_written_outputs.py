@@ -161,8 +161,11 @@ def test_sigint_over_a_complete_movie_leaves_it(complete_movie, tmp_path):
     """A real SIGINT to a running `relviz lesson --movie`, as Ctrl-C in a terminal sends."""
     before = complete_movie.read_bytes()
     long_lesson = write_lesson(tmp_path, 600.0, "long.toml")  # 4801 frames: far from done when interrupted
+    # SIGINT as in a terminal: a suite started in the background (`pytest &`, CI's parallel passes) hands
+    # its children SIGINT ignored, and Python then keeps it ignored: the movie would run to its end.
     process = subprocess.Popen([sys.executable, "-m", "relviz", *movie_argv(long_lesson, "--movie", complete_movie)],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while not leftovers(tmp_path) and process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
