@@ -58,19 +58,21 @@ def built(tmp_path_factory):
         (clone / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, clone / name)
     out = tmp_path_factory.mktemp("dist")
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONDONTWRITEBYTECODE"}  # else a warning
     done = subprocess.run([sys.executable, "-m", "build", "--outdir", str(out), str(clone)],
-                          capture_output=True, text=True, timeout=900)
+                          capture_output=True, text=True, timeout=900, env=env)
     log = done.stdout + done.stderr
     assert done.returncode == 0, log[-3000:]
     (sdist,), (wheel,) = out.glob("*.tar.gz"), out.glob("*.whl")
     return sdist, wheel, log
 
 
-def test_the_build_gives_no_deprecation_warning(built):
+def test_the_build_gives_no_warning(built):
     """setuptools deprecates the `project.license` table (an error after 2027-02-18) and licence
-    classifiers beside an SPDX expression; neither may appear."""
+    classifiers beside an SPDX expression; a folder of data is "a package that would be ignored";
+    MANIFEST.in's exclusions warn where there is nothing to exclude (setup.py does them): none may appear."""
     _, _, log = built
-    assert not re.findall(r".*[Dd]eprecat.*", log)
+    assert not re.findall(r".*([Dd]eprecat|[Ww]arning|would be ignored).*", log)
 
 
 def test_the_sdist_holds_every_file_a_clone_holds(built):
