@@ -10,6 +10,7 @@
 # lrelease), not copied from the checkout.
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tomllib
@@ -85,6 +86,28 @@ analysis = Analysis(  # noqa: F821 (the spec's globals)
 analysis.binaries = [entry for entry in analysis.binaries if kept(entry)]
 analysis.datas = [entry for entry in analysis.datas if kept(entry)]
 
+# imageio-ffmpeg's ffmpeg (165 MiB, a third of the app) goes in xz-compressed (~50 MiB); relviz.movie
+# unpacks it into the user's cache folder at the first movie (ffmpeg_executable).
+FFMPEG = re.compile(r"(^|[/\\])imageio_ffmpeg[/\\]binaries[/\\]ffmpeg[^/\\]*$")
+
+
+def packed_ffmpeg(entry):
+    import lzma
+
+    source = Path(entry[1])
+    packed = compiled / f"{source.name}-{source.stat().st_size}.xz"
+    if not packed.is_file():
+        partial = packed.with_suffix(".partial")
+        with open(source, "rb") as raw, lzma.open(partial, "wb", preset=1) as out:
+            shutil.copyfileobj(raw, out, 1 << 20)
+        os.replace(partial, packed)
+    return (entry[0] + ".xz", str(packed), "DATA")
+
+
+for toc in ("binaries", "datas"):
+    setattr(analysis, toc, [packed_ffmpeg(entry) if FFMPEG.search(entry[0]) and not entry[0].endswith(".xz") else entry
+                            for entry in getattr(analysis, toc)])
+
 # The app's third-party notices (packaging/notices.py): every distribution whose modules or
 # libraries it holds, with Python, Qt and ffmpeg; shown by Help ▸ About relviz.
 sys.path.insert(0, str(ROOT / "packaging"))
@@ -98,7 +121,8 @@ ffmpeg = imageio_ffmpeg.get_ffmpeg_exe()
 ffmpeg_version = subprocess.run([ffmpeg, "-version"], capture_output=True, text=True).stdout.split("\n")[0]
 notices_file = compiled / "THIRD_PARTY_NOTICES.md"
 notices_file.write_text(notices.notices_text(__version__, notices.bundled_distributions(held), notices.app_parts(
-    qVersion(), ffmpeg_version, imageio_ffmpeg.__version__, "_internal/imageio_ffmpeg/binaries/" + Path(ffmpeg).name)),
+    qVersion(), ffmpeg_version, imageio_ffmpeg.__version__, "_internal/imageio_ffmpeg/binaries/" + Path(ffmpeg).name
+    + ".xz, unpacked into the user's cache folder at the first movie")),
     encoding="utf-8")
 analysis.datas.append(("relviz/THIRD_PARTY_NOTICES.md", str(notices_file), "DATA"))
 pyz = PYZ(analysis.pure)  # noqa: F821

@@ -277,6 +277,48 @@ def _frames_named(frames_dir: str | Path | None) -> Iterator[None]:
         raise OSError(f"frames: {frames_dir}: cannot write ({failed.reason})") from None
 
 
+def ffmpeg_executable() -> str:
+    """The ffmpeg movies are written with: IMAGEIO_FFMPEG_EXE, or imageio-ffmpeg's. The app ships
+    imageio-ffmpeg's xz-compressed (packaging/relviz.spec: 165 MiB → 47 MiB); the first movie unpacks
+    it into the user's cache folder (the temporary folder where that cannot be written)."""
+    import imageio_ffmpeg
+
+    if not os.environ.get("IMAGEIO_FFMPEG_EXE"):
+        packed = sorted((Path(imageio_ffmpeg.__file__).resolve().parent / "binaries").glob("ffmpeg*.xz"))
+        if packed:
+            return str(unpacked(packed[-1]))
+    return imageio_ffmpeg.get_ffmpeg_exe()  # a RuntimeError saying how to get one if there is none
+
+
+def unpacked(packed: Path) -> Path:
+    """The program xz-compressed in ``packed``, unpacked once (named by the packed file's name and
+    size) into relviz's cache folder, executable; a partial unpacking is never put in place."""
+    import lzma
+    import shutil
+
+    base = os.environ.get("LOCALAPPDATA") if os.name == "nt" else os.environ.get("XDG_CACHE_HOME")
+    tried = []
+    for folder in (Path(base or Path.home() / ".cache") / "relviz" / "ffmpeg", Path(tempfile.gettempdir()) / "relviz"):
+        target = folder / f"{packed.stem}-{packed.stat().st_size}"
+        if target.is_file() and os.access(target, os.X_OK):
+            return target
+        partial = target.with_name(f".{target.name}.partial-{os.getpid()}")
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            with lzma.open(packed) as source, open(partial, "wb") as out:
+                shutil.copyfileobj(source, out, 1 << 20)
+            partial.chmod(0o755)
+            os.replace(partial, target)
+            return target
+        except OSError as error:
+            try:
+                partial.unlink(missing_ok=True)
+            except OSError:  # no folder to have left it in
+                pass
+            tried.append(f"{folder}: {error.strerror or error}")
+    raise RuntimeError(f"movie: cannot unpack {packed.name} ({'; '.join(tried)})")
+
+
 class MovieWriter:
     """H.264 (libx264, yuv420p) through the ffmpeg that imageio-ffmpeg ships (or IMAGEIO_FFMPEG_EXE):
     send (H, W, 3) uint8 frames, then close(), which fails unless ffmpeg took every frame, exited with
@@ -288,10 +330,8 @@ class MovieWriter:
     FFMPEG_TIMEOUT_S is killed with a RuntimeError saying so."""
 
     def __init__(self, path: str | Path, size: tuple[int, int], fps: float):
-        import imageio_ffmpeg
-
         self.path, self.size = Path(path), size
-        executable = imageio_ffmpeg.get_ffmpeg_exe()  # a RuntimeError saying how to get one if there is none
+        executable = ffmpeg_executable()
         command = [executable, "-y", "-loglevel", "error",
                    "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{size[0]}x{size[1]}",
                    "-r", str(Fraction(fps).limit_denominator()), "-i", "-", "-an",

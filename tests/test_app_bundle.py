@@ -66,7 +66,7 @@ def test_the_app_holds_relviz_resources_its_ffmpeg_and_the_licence(app):
         shipped = {path.name for path in resource_dir(kind).iterdir() if path.suffix != ".py" and path.is_file()}
         assert shipped <= {path.name for path in (internal / "relviz" / package).iterdir()}, kind
     (ffmpeg,) = (internal / "imageio_ffmpeg" / "binaries").glob("ffmpeg*")
-    assert os.access(ffmpeg, os.X_OK)
+    assert ffmpeg.suffix == ".xz"  # unpacked at the first movie (relviz.movie.ffmpeg_executable)
     assert (internal / "LICENSE").read_bytes() == (ROOT / "LICENSE").read_bytes()
     gui = ROOT / "relviz" / "gui"
     for shipped in [*gui.glob("icons/*.svg"), *gui.glob("translations/*.ts")]:
