@@ -51,6 +51,8 @@ UNUSED_QT = ["PySide6.QtNetwork", "PySide6.QtQml", "PySide6.QtQuick", "PySide6.Q
              "PySide6.Qt3DCore"]  # QtOpenGL stays: the live view is a QOpenGLWindow
 UNUSED_FILES = re.compile(
     r"(libQt6(Network|Qml|Quick|Wayland|EglFS|Pdf|Designer|Sql|Test|VirtualKeyboard)[^/]*$"
+    r"|libQt6(WlShellIntegration|EglFsKms)[^/]*$"
+    r"|/plugins/platformthemes/libqgtk3[^/]*$"  # GTK's dialogs and theme: relviz styles itself (26 MiB of GTK)
     r"|/plugins/(tls|networkinformation|wayland-[^/]*|egldeviceintegrations|sqldrivers"
     r"|qmltooling|generic)/"
     r"|/plugins/platforms/lib(qwayland|qeglfs|qlinuxfb|qminimalegl|qvnc|qvkkhrdisplay)[^/]*$"
@@ -78,7 +80,7 @@ analysis = Analysis(  # noqa: F821 (the spec's globals)
     # platform's backend (x11/egl, wgl, darwin) the same way.
     hiddenimports=collect_submodules("relviz") + collect_submodules("glcontext"),
     excludes=["tkinter", "pytest", "hypothesis", "colour", "IPython", "pyqtgraph.examples", "pyqtgraph.opengl",
-              "pyqtgraph.jupyter", *UNUSED_QT],
+              "pyqtgraph.jupyter", "PIL._avif", "PIL._webp", "PIL._imagingtk", "PIL.ImageTk", *UNUSED_QT],
     # The modules as files in _internal, shared by both launchers (an archive is embedded in each:
     # the bundled Python code was stored twice, 2 × 14 MiB).
     noarchive=True,
@@ -103,6 +105,33 @@ def packed_ffmpeg(entry):
         os.replace(partial, packed)
     return (entry[0] + ".xz", str(packed), "DATA")
 
+
+def unreached_libraries(binaries):
+    """On Linux, the top-level shared libraries (lib*.so*) that no kept binary needs any more (readelf's
+    NEEDED, from every module, Qt library and plugin): GTK and the rest that only Qt's gtk3 theme or
+    Pillow's AVIF and WebP plugins pulled in."""
+    if not sys.platform.startswith("linux") or shutil.which("readelf") is None:
+        return set()
+    top = {Path(dest).name: dest for dest, _, _ in binaries if "/" not in dest.replace(os.sep, "/")
+           and Path(dest).name.startswith("lib") and ".so" in dest}
+    source = {dest: src for dest, src, _ in binaries}
+
+    def needed(path):
+        out = subprocess.run(["readelf", "-d", path], capture_output=True, text=True).stdout
+        return [line.split("[", 1)[1].split("]", 1)[0] for line in out.splitlines() if "(NEEDED)" in line]
+
+    stack = [src for dest, src, _ in binaries if dest not in top.values() or Path(dest).name.startswith("libpython")]
+    reached = set()
+    while stack:
+        for name in needed(stack.pop()):
+            if name in top and name not in reached:
+                reached.add(name)
+                stack.append(source[top[name]])
+    return {dest for name, dest in top.items() if name not in reached and not name.startswith("libpython")}
+
+
+unreached = unreached_libraries(analysis.binaries)
+analysis.binaries = [entry for entry in analysis.binaries if entry[0] not in unreached]
 
 for toc in ("binaries", "datas"):
     setattr(analysis, toc, [packed_ffmpeg(entry) if FFMPEG.search(entry[0]) and not entry[0].endswith(".xz") else entry
@@ -137,7 +166,10 @@ def launcher(name: str, console: bool):
 
 app = launcher("relviz-app", console=False)  # first: the executable of the macOS bundle
 command = launcher("relviz", console=True)
-folder = COLLECT(app, command, analysis.binaries, analysis.datas, name="relviz", upx=False)  # noqa: F821
+# strip: the symbol tables of the shared libraries (pyenv's libpython alone: 22 → 5.5 MiB); not on Windows,
+# where PyInstaller advises against it.
+folder = COLLECT(app, command, analysis.binaries, analysis.datas, name="relviz", upx=False,  # noqa: F821
+                 strip=sys.platform != "win32")
 if sys.platform == "darwin":
     BUNDLE(folder, name="relviz.app",  # noqa: F821
            info_plist={"NSHighResolutionCapable": True, "CFBundleShortVersionString": __version__})
