@@ -90,6 +90,10 @@ def test_the_wheel_carries_the_licences_the_version_and_both_launchers(built):
         metadata = Parser().parsestr(archive.read(f"{info}/METADATA").decode("utf-8"))
         assert archive.read(f"{info}/licenses/LICENSE") == (ROOT / "LICENSE").read_bytes()
         entry_points = archive.read(f"{info}/entry_points.txt").decode("utf-8")
+        names = set(archive.namelist())
+        notices = archive.read("relviz/THIRD_PARTY_NOTICES.md")
+    assert notices == (ROOT / "relviz" / "THIRD_PARTY_NOTICES.md").read_bytes()
+    assert {"relviz/py.typed", "relviz/gui/translations/relviz_fr.qm"} <= names
     assert metadata["Version"] == relviz.__version__ and metadata["License-Expression"] == "MIT"
     # PEP 639: the expression alone
     assert not [c for c in metadata.get_all("Classifier") if c.startswith("License ::")]
