@@ -100,7 +100,7 @@ def packed_ffmpeg(entry):
     packed = compiled / f"{source.name}-{source.stat().st_size}.xz"
     if not packed.is_file():
         partial = packed.with_suffix(".partial")
-        with open(source, "rb") as raw, lzma.open(partial, "wb", preset=1) as out:
+        with open(source, "rb") as raw, lzma.open(partial, "wb", preset=6) as out:  # 1: 54 MiB, 6: 47 MiB
             shutil.copyfileobj(raw, out, 1 << 20)
         os.replace(partial, packed)
     return (entry[0] + ".xz", str(packed), "DATA")
@@ -132,6 +132,19 @@ def unreached_libraries(binaries):
 
 unreached = unreached_libraries(analysis.binaries)
 analysis.binaries = [entry for entry in analysis.binaries if entry[0] not in unreached]
+
+def stripped_libpython(entry):
+    """libpython without its symbol table where it has one (pyenv's: 22 → 5.5 MiB). Only libpython:
+    the wheels' libraries were rewritten by auditwheel, and strip breaks them ("ELF load command
+    address/offset not page-aligned")."""
+    if not (sys.platform.startswith("linux") and Path(entry[0]).name.startswith("libpython") and shutil.which("strip")):
+        return entry
+    copy = compiled / Path(entry[0]).name
+    subprocess.run(["strip", "--strip-unneeded", "-o", str(copy), entry[1]], check=True)
+    return (entry[0], str(copy), entry[2])
+
+
+analysis.binaries = [stripped_libpython(entry) for entry in analysis.binaries]
 
 for toc in ("binaries", "datas"):
     setattr(analysis, toc, [packed_ffmpeg(entry) if FFMPEG.search(entry[0]) and not entry[0].endswith(".xz") else entry
@@ -166,10 +179,7 @@ def launcher(name: str, console: bool):
 
 app = launcher("relviz-app", console=False)  # first: the executable of the macOS bundle
 command = launcher("relviz", console=True)
-# strip: the symbol tables of the shared libraries (pyenv's libpython alone: 22 → 5.5 MiB); not on Windows,
-# where PyInstaller advises against it.
-folder = COLLECT(app, command, analysis.binaries, analysis.datas, name="relviz", upx=False,  # noqa: F821
-                 strip=sys.platform != "win32")
+folder = COLLECT(app, command, analysis.binaries, analysis.datas, name="relviz", upx=False)  # noqa: F821
 if sys.platform == "darwin":
     BUNDLE(folder, name="relviz.app",  # noqa: F821
            info_plist={"NSHighResolutionCapable": True, "CFBundleShortVersionString": __version__})
