@@ -11,7 +11,7 @@ by pip and carry their own licences. The app carries those dependencies too, so 
 distribution whose modules or libraries are in it (``bundled_distributions``), read from the
 installed metadata. tests/test_release.py checks the wheel's file is this script's output and lists
 every bundled data file; tests/test_app_bundle.py that the app's lists every distribution it holds.
-Help ▸ About relviz shows the file (relviz.notices_text)."""
+Help ▸ About relviz shows the file (relviz.resources.notices_text)."""
 
 from __future__ import annotations
 

@@ -45,3 +45,17 @@ def resource_path(kind: str, name: str) -> Path:
     if not path.exists():
         raise FileNotFoundError(f"relviz resource {kind}/{name} is missing (looked in {path.parent})")
     return path
+
+
+NOTICES = Path(__file__).resolve().parent / "THIRD_PARTY_NOTICES.md"
+"""The third-party notices relviz ships beside its modules: the wheel's are written by
+packaging/notices.py from the data it carries, the app's generated when it is built from every
+distribution it holds. Help ▸ About relviz shows them."""
+
+
+def notices_text() -> str:
+    """The third-party notices' text, or a line saying where they should have been."""
+    try:
+        return NOTICES.read_text(encoding="utf-8")
+    except OSError as error:
+        return f"The third-party notices cannot be read ({NOTICES}: {error.strerror or error})."

@@ -740,7 +740,7 @@ class MainWindow(QMainWindow):
 
     def about_box(self) -> QMessageBox:
         """Help ▸ About relviz: the version and the paper; its details, the third-party notices."""
-        from relviz.notices import notices_text
+        from relviz.resources import notices_text
 
         box = QMessageBox(QMessageBox.Icon.Information, self.tr("About relviz"), self.about_text(),
                           QMessageBox.StandardButton.Ok, self)

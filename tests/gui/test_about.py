@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from relviz import __version__
-from relviz.notices import NOTICES, notices_text
+from relviz.resources import NOTICES, notices_text
 
 
 def test_about_shows_the_version_and_the_third_party_notices(window):
