@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import statistics
 import time
+from dataclasses import dataclass
 from types import SimpleNamespace
 
 import numpy as np
@@ -25,10 +26,11 @@ from scipy.optimize import brentq
 from relviz.physics import naive
 from relviz.physics.camera import direction_to_pixel, pixel_to_direction
 from relviz.physics.optics import AMPLIFICATION_CAP, _exact_lensing_amplification, effect_switches, trace
-from relviz.physics.rays import OTHER_SKY, SKY, sky_azimuth
+from relviz.physics.rays import OTHER_SKY, SKY, critical_look_angles, sky_azimuth
 from relviz.physics.spacetime import CRITICAL_IMPACT_PARAMETER
 from relviz.physics.table import DeflectionTable
 from relviz.quadrature import mp_azimuth, mp_lens_factor
+from relviz.render.peers import PEERS, PeerRenderer, cannot_express
 from relviz.scene import Scene
 from relviz.view import View
 
@@ -373,11 +375,14 @@ def format_bench(result: dict) -> str:
 # -- the hard views (issue 16) ---------------------------------------------------------------
 
 WINDOW = (800, 600)
-GRID = (32, 24)
+GRID = (16, 12)  # the CPU methods' sample of pixel centres, besides the HARDEST of the frame
+HARDEST = 8  # the frame's pixels nearest an edge, and those of the highest image order, sampled too
 TABLE_SAMPLES = (64, 128, 256, 512, 1024)
 NAIVE_TOLERANCES = (1e-6, 1e-8, 1e-10)
-NAIVE_RAYS = 12  # per view (the integrator takes milliseconds per ray)
-QUADRATURE_RAYS = 3  # per view
+NAIVE_RAYS = 12  # per view (the integrator takes milliseconds per ray): half of them the hardest
+QUADRATURE_DIGITS = 30  # the quadrature that checks the exact φ∞ on every sampled sky ray
+QUADRATURE_F_RAYS = 4  # and f on this many of them (three quadratures each)
+TIMING_REPEATS = 3  # the GL passes' time: the median of this many
 SUPERSAMPLES = (1, 2, 3)  # against SUPERSAMPLE_REFERENCE, the largest the scene allows
 SUPERSAMPLE_REFERENCE = 4
 _EDGE_ALPHA_30 = float(np.degrees(np.arcsin(CRITICAL_IMPACT_PARAMETER * np.sqrt(1 - 2 / 30.0) / 30.0)))
@@ -401,8 +406,91 @@ HARD_VIEWS = {
 """The hard views (scene tables); tests/render/test_hard_views.py holds the shader to the numpy reference on them."""
 
 
+@dataclass(frozen=True)
+class EdgeAim:
+    """A view turned (its pitch solved for) so that the pixel at AIM_PIXEL sees the ray ``eps`` rad
+    (look angle in the free-fall frame P) inside an edge on its sky's side: edge "a", our sky's
+    silhouette (ψ_a − eps), or "b", region III's inside the horizon (ψ_b + eps)."""
+
+    scene: dict
+    edge: str
+    eps: float
+
+
+AIM_PIXEL = (WINDOW[0] / 2 + 0.5, WINDOW[1] / 2 + 0.5)
+_GEODESIC_150 = {"motion": "geodesic", "r": 50.0, "energy": 150.0, "direction": "in"}
+ORDINARY_VIEW = "ordinary: the bench's view at 800×600"
+HARDER_VIEWS = {  # issue 23: the hard views made hard
+    ORDINARY_VIEW: lambda: bench_scene().with_changes({"sky.stars": False}),
+    "static r = 30, 1e-9 from the edge, 0.01°": EdgeAim(
+        dict(observer={"motion": "static", "r": 30.0}, camera={"fov": 0.01}), "a", 1e-9),
+    "static r = 30, 1e-12 from the edge, 0.001°": EdgeAim(
+        dict(observer={"motion": "static", "r": 30.0}, camera={"fov": 0.001}), "a", 1e-12),
+    "static r = 3 + 1e-6, 1e-9 from the edge, 0.01°": EdgeAim(
+        dict(observer={"motion": "static", "r": 3.0 + 1e-6}, camera={"fov": 0.01}), "a", 1e-9),
+    "static r = 3 - 1e-6, 1e-12 from the edge, 0.001°": EdgeAim(
+        dict(observer={"motion": "static", "r": 3.0 - 1e-6}, camera={"fov": 0.001}), "a", 1e-12),
+    "free fall r = 1.5, 1e-12 from our sky's edge, 0.01°": EdgeAim(
+        dict(observer={"motion": "free-fall", "r": 1.5}, spacetime={"extension": "maximal"}, camera={"fov": 0.01}),
+        "a", 1e-12),
+    "free fall r = 1.5, 1e-12 from region III's edge, 0.01°": EdgeAim(
+        dict(observer={"motion": "free-fall", "r": 1.5}, spacetime={"extension": "maximal"}, camera={"fov": 0.01}),
+        "b", 1e-12),
+    "static r = 2 + 1e-6 (γ ≈ 1414), 1e-9 from the edge, 0.01°": EdgeAim(
+        dict(observer={"motion": "static", "r": 2.0 + 1e-6}, camera={"fov": 0.01}), "a", 1e-9),
+    "geodesic E = 150 at r = 50 in, forward 90°": dict(observer=_GEODESIC_150, camera={"look": "forward", "fov": 90.0}),
+    "geodesic E = 150 at r = 50 in, forward 0.1° (the edge)": dict(observer=_GEODESIC_150,
+                                                                  camera={"look": "forward", "fov": 0.1}),
+    "static r = 30, 60° from the hole, 0.01°": dict(observer={"motion": "static", "r": 30.0},
+                                                    camera={"look": "hole", "pitch": 60.0, "fov": 0.01}),
+    "free fall r = 1000 away, pitch and yaw 2.5°, 3°": dict(observer={"motion": "free-fall", "r": 1000.0},
+                                                          camera={"look": "away", "pitch": 2.5, "yaw": 2.5,
+                                                                  "fov": 3.0}),
+}
+"""Views of issue 23: the ordinary view, rays within 1e-9 and 1e-12 rad of each edge (orders ≥ 3 at
+r = 3 ± 1e-6), a fast observer whose rays cross the edge, deep zooms looking away from any edge."""
+
+
+def bench_views() -> list[str]:
+    return list(HARD_VIEWS) + list(HARDER_VIEWS)
+
+
 def hard_view(name: str) -> View:
-    return View.from_scene(Scene.from_dict(HARD_VIEWS[name]))
+    if name in HARD_VIEWS:
+        return View.from_scene(Scene.from_dict(HARD_VIEWS[name]))
+    entry = HARDER_VIEWS[name]
+    if callable(entry):
+        return View.from_scene(entry())
+    return View.from_scene(aimed_scene(entry) if isinstance(entry, EdgeAim) else Scene.from_dict(entry))
+
+
+def aimed_scene(aim: EdgeAim) -> Scene:
+    """The aim's scene, its pitch solved by secant steps (float64: to a few ulp of the look angle)."""
+    base = Scene.from_dict(aim.scene)
+    psi_a, psi_b = critical_look_angles(View.from_scene(base).observer.r)
+    target = psi_a - aim.eps if aim.edge == "a" else psi_b + aim.eps
+    look = "away" if target < np.pi / 2 else "hole"
+    start = np.degrees(target if look == "away" else np.pi - target)
+
+    def miss(pitch):
+        view = View.from_scene(base.with_changes({"camera.look": look, "camera.pitch": float(pitch)}))
+        return float(trace_pixels(view, *AIM_PIXEL, *WINDOW, effects=_phi_only(view)).psi) - target
+
+    p0, p1 = start, start + 1e-4
+    f0, f1 = miss(p0), miss(p1)
+    for _ in range(40):
+        if f1 == 0.0 or f1 == f0:
+            break
+        p0, p1, f0 = p1, p1 - f1 * (p1 - p0) / (f1 - f0), f1
+        f1 = miss(p1)
+    return base.with_changes({"camera.look": look, "camera.pitch": float(p1)})
+
+
+def edge_distance(r: float, psi):
+    """Each look angle's distance (rad, in P) to the nearest edge: ψ_a, and ψ_b inside the horizon."""
+    psi_a, psi_b = critical_look_angles(r)
+    distance = np.abs(np.asarray(psi) - psi_a)
+    return np.minimum(distance, np.abs(np.asarray(psi) - psi_b)) if r < 2.0 else distance
 
 
 def sample_pixels(width: int, height: int, grid=GRID):
@@ -410,6 +498,12 @@ def sample_pixels(width: int, height: int, grid=GRID):
     cols = np.floor((np.arange(grid[0]) + 0.5) * width / grid[0]) + 0.5
     rows = np.floor((np.arange(grid[1]) + 0.5) * height / grid[1]) + 0.5
     return np.meshgrid(cols, rows)
+
+
+def every_pixel(width: int, height: int):
+    """Every pixel centre (px, py), rows top first."""
+    py, px = np.mgrid[0:height, 0:width] + 0.5
+    return px, py
 
 
 def trace_pixels(view: View, px, py, width: int, height: int, table=None, effects=None):
@@ -425,17 +519,29 @@ def angle_between(a, b):
     return np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, axis=-1))
 
 
-def sky_change_per_pixel(view: View, px, py, width: int, height: int, table=None):
-    """|∇ sky direction| (rad per pixel) from central steps of 1e-4 px (short enough not to wrap
-    near an edge, where φ∞ changes by radians per pixel)."""
-    step = 1e-4
-    no_f = SimpleNamespace(**{**effect_switches(view.scene.effects), "amplification": False})  # φ∞ alone
+def _phi_only(view: View):
+    """The view's switches without the amplification (φ∞, origin and 1 + z: no five-point f)."""
+    return SimpleNamespace(**{**effect_switches(view.scene.effects), "amplification": False})
+
+
+def sky_change_per_pixel(view: View, px, py, width: int, height: int, table=None, step=1e-4):
+    """|∇ sky direction| (rad per pixel) from central steps of `step` px (short enough not to wrap
+    near an edge, where φ∞ changes by radians per pixel; an array: one per pixel)."""
+    no_f = _phi_only(view)
     parts = []
     for dx, dy in ((step, 0.0), (0.0, step)):
         plus = trace_pixels(view, px + dx, py + dy, width, height, table, no_f).sky_direction @ view.to_sky.T
         minus = trace_pixels(view, px - dx, py - dy, width, height, table, no_f).sky_direction @ view.to_sky.T
         parts.append(angle_between(plus, minus) / (2 * step))
     return np.hypot(*parts)
+
+
+def _steps_inside_edges(view: View, psi) -> np.ndarray:
+    """Per pixel of a frame: 1e-4 px, or a quarter of the pixel's distance to the nearest edge (in px,
+    from the frame's change of ψ per pixel) where that is less, so that no step crosses an edge."""
+    rows, cols = np.gradient(psi)
+    per_pixel = np.maximum(np.hypot(rows, cols), 1e-300)
+    return np.clip(0.25 * edge_distance(view.observer.r, psi) / per_pixel, 1e-9, 1e-4)
 
 
 def _from_sky(origin):
@@ -484,27 +590,52 @@ def _worst(rows: list[dict]) -> dict:
 
 
 def quadrature_check(view: View, reference) -> dict:
-    """The reference's own φ∞ and f against 40-digit quadrature on a few sky rays of the view."""
+    """The reference's own φ∞ against QUADRATURE_DIGITS-digit quadrature on every sky ray of the
+    sample, its f on QUADRATURE_F_RAYS of them (the first: the hardest)."""
     r = view.observer.r
     sky = np.flatnonzero(_from_sky(reference.origin).ravel())
-    picks = sky[np.linspace(0, len(sky) - 1, min(QUADRATURE_RAYS, len(sky))).astype(int)]
-    psi = reference.psi.ravel()[picks]
-    phi = np.array([mp_azimuth(r, p) for p in psi])
-    f = np.array([mp_lens_factor(r, p) for p in psi])
-    return {"phi_rad": float(np.max(np.abs(sky_azimuth(r, psi) - phi))),
-            "f_rel": float(np.max(np.abs(_exact_lensing_amplification(r, psi, sky_azimuth(r, psi)) / f - 1.0))),
-            "rays": int(len(psi))}
+    psi = reference.psi.ravel()[sky]
+    phi = np.array([mp_azimuth(r, p, QUADRATURE_DIGITS) for p in psi])
+    f_psi = psi[:QUADRATURE_F_RAYS]
+    f = np.array([mp_lens_factor(r, p, QUADRATURE_DIGITS) for p in f_psi])
+    got_f = _exact_lensing_amplification(r, f_psi, sky_azimuth(r, f_psi))
+    return {"phi_rad": float(np.max(np.abs(reference.phi_inf.ravel()[sky] - phi), initial=0.0)),
+            "f_rel": float(np.max(np.abs(got_f / f - 1.0), initial=0.0)), "rays": int(len(psi)),
+            "f_rays": int(len(f_psi))}
 
 
-def view_benchmark(name: str, renderer=None) -> dict:
-    """All methods on one hard view (see the module); renderer: a GL Renderer of WINDOW size, or None."""
+def _sample(frame, view: View, width: int, height: int):
+    """The CPU methods' pixel centres: the HARDEST nearest an edge and of the highest order first, then
+    the GRID (1-D arrays px, py)."""
+    gx, gy = sample_pixels(width, height)
+    from_sky = _from_sky(frame.origin)
+    distance = np.where(np.isfinite(frame.psi), edge_distance(view.observer.r, frame.psi), np.inf).ravel()
+    order = np.where(from_sky, frame.image_order, -1).ravel()
+    picks = list(np.argsort(distance, kind="stable")[:HARDEST]) + list(np.argsort(-order, kind="stable")[:HARDEST])
+    picks += list((gy.astype(int) * width + gx.astype(int)).ravel())
+    picks = list(dict.fromkeys(int(i) for i in picks))  # in order, once each
+    rows, cols = np.divmod(np.array(picks), width)
+    return cols + 0.5, rows + 0.5
+
+
+def view_benchmark(name: str, renderer=None, peer_renderer=None) -> dict:
+    """All methods on one view (see hard_view_benchmark); renderer: a GL Renderer of WINDOW size, or None."""
     view = hard_view(name)
     width, height = WINDOW
-    px, py = sample_pixels(width, height)
-    reference, exact_ms = _timed(lambda: trace_pixels(view, px, py, width, height))
-    per_pixel = sky_change_per_pixel(view, px, py, width, height)
+    fx, fy = every_pixel(width, height)
+    frame, frame_ms = _timed(lambda: trace_pixels(view, fx, fy, width, height, effects=_phi_only(view)), 1)
+    frame_scale = sky_change_per_pixel(view, fx, fy, width, height, step=_steps_inside_edges(view, frame.psi))
+    from_sky = _from_sky(frame.origin)
+    distance = edge_distance(view.observer.r, frame.psi)
+    px, py = _sample(frame, view, width, height)
+    reference, exact_ms = _timed(lambda: trace_pixels(view, px, py, width, height), 1)
+    index = (py.astype(int), px.astype(int))
+    per_pixel = frame_scale[index]
     rays_count = px.size
-    out = {"view": name, "r": view.observer.r, "rays": rays_count,
+    out = {"view": name, "r": view.observer.r, "rays": rays_count, "pixels": width * height,
+           "nearest_edge_rad": float(np.min(distance[np.isfinite(distance)], initial=np.inf)),
+           "nearest_sky_edge_rad": float(np.min(distance[from_sky], initial=np.inf)),
+           "max_order": int(np.max(np.where(from_sky, frame.image_order, -1), initial=-1)),
            "exact": {"ms_per_mray": exact_ms / rays_count * 1e6, **quadrature_check(view, reference)}}
     out["tables"] = []
     for samples in TABLE_SAMPLES:
@@ -514,14 +645,19 @@ def view_benchmark(name: str, renderer=None) -> dict:
                               **compare_rays(reference, rays, per_pixel, view.to_sky)})
     out["naive"] = naive_benchmark(view, reference, per_pixel)
     if renderer is not None:
-        out["gl"] = gl_benchmark(renderer, view, reference, per_pixel, px, py)
-        out["supersampling"] = supersampling_benchmark(renderer, view)
+        out["gl"] = gl_benchmark(renderer, view, frame, frame_scale)
+        if name in HARD_VIEWS:
+            out["supersampling"] = supersampling_benchmark(renderer, view)
+        out["peers"] = peer_benchmark(peer_renderer or PeerRenderer(renderer), view, frame, frame_scale)
     return out
 
 
 def naive_benchmark(view: View, reference, per_pixel) -> list[dict]:
-    """The paper's RK4 integrator on NAIVE_RAYS rays of the grid: origin, φ∞ and position errors."""
-    picks = np.linspace(0, reference.psi.size - 1, NAIVE_RAYS).astype(int)
+    """The paper's RK4 integrator on NAIVE_RAYS rays of the sample (half of them its hardest, then
+    spread over the grid): origin, φ∞ and position errors."""
+    hardest = min(NAIVE_RAYS // 2, reference.psi.size)
+    picks = np.unique(np.concatenate([np.arange(hardest), np.linspace(
+        hardest, reference.psi.size - 1, NAIVE_RAYS - hardest).astype(int)]))
     psi = reference.psi.ravel()[picks]
     origin = reference.origin.ravel()[picks]
     phi = reference.phi_inf.ravel()[picks]
@@ -542,22 +678,44 @@ def naive_benchmark(view: View, reference, per_pixel) -> list[dict]:
     return rows
 
 
-def gl_benchmark(renderer, view: View, reference, per_pixel, px, py) -> list[dict]:
-    """The shader's sky directions at the window's pixels, float32 and double, at the grid's pixels."""
+def frame_errors(directions, frame, frame_scale, to_sky, one_plus_z=None) -> dict:
+    """A GL method's errors on every pixel against the exact frame: the pixels whose origin (a sky or
+    none) differs, the worst sky position (px) and, given its 1 + z, the worst relative 1 + z."""
+    from_sky = _from_sky(frame.origin)
+    gl_sky = np.linalg.norm(directions, axis=-1) > 0.5
+    both = from_sky & gl_sky
+    error = angle_between(directions[both], (frame.sky_direction @ to_sky.T)[both]) / frame_scale[both]
+    out = {"origin_differs": int(np.count_nonzero(gl_sky != from_sky)),
+           "position_px": float(np.max(error, initial=0.0))}
+    if one_plus_z is not None:
+        out["one_plus_z_rel"] = float(np.max(np.abs(one_plus_z[both] / frame.one_plus_z[both] - 1.0), initial=0.0))
+    return out
+
+
+def gl_benchmark(renderer, view: View, frame, frame_scale) -> list[dict]:
+    """The shader's sky directions on every pixel of the window, float32 and double, against the frame."""
     rows = []
-    cols, rows_index = px.astype(int), py.astype(int)
-    from_sky = _from_sky(reference.origin)
-    expected = reference.sky_direction @ view.to_sky.T
     for precise in (False, True):
-        directions, ms = _timed(lambda: renderer.sky_directions(view, precise))
-        gl = directions[rows_index, cols]
-        gl_sky = np.linalg.norm(gl, axis=-1) > 0.5
-        both = from_sky & gl_sky
-        error = angle_between(gl[both], expected[both]) / per_pixel[both]
-        pixels = WINDOW[0] * WINDOW[1]
-        rows.append({"precision": "double" if precise else "float32", "ms": ms, "ms_per_mray": ms / pixels * 1e6,
-                     "origin_differs": int(np.count_nonzero(gl_sky != from_sky)),
-                     "position_px": float(np.max(error, initial=0.0))})
+        directions, ms = _timed(lambda: renderer.sky_directions(view, precise), TIMING_REPEATS)
+        rows.append({"precision": "double" if precise else "float32", "ms": ms,
+                     "ms_per_mray": ms / frame.psi.size * 1e6,
+                     **frame_errors(directions, frame, frame_scale, view.to_sky)})
+    return rows
+
+
+def peer_benchmark(peer_renderer, view: View, frame, frame_scale) -> list[dict]:
+    """Each peer (relviz.render.peers.PEERS) on every pixel of the window against the same frame, or
+    why it cannot draw the view."""
+    why = cannot_express(view)
+    rows = []
+    for peer in PEERS:
+        if why is not None:
+            rows.append({"peer": peer.name, "setting": peer.setting, "cannot": why})
+            continue
+        peer_renderer.sky_directions(view, peer)  # compile, and the texture built and uploaded once
+        result, ms = _timed(lambda: peer_renderer.sky_directions(view, peer), TIMING_REPEATS)
+        rows.append({"peer": peer.name, "setting": peer.setting, "ms": ms, "ms_per_mray": ms / frame.psi.size * 1e6,
+                     **frame_errors(result[..., :3], frame, frame_scale, view.to_sky, result[..., 3])})
     return rows
 
 
@@ -575,24 +733,31 @@ def supersampling_benchmark(renderer, view: View) -> list[dict]:
 
 def hard_view_benchmark(renderer=None) -> dict:
     """Every hard view, and each method's worst over them: speed against error where the physics is
-    hardest (issue 16).
+    hardest (issues 16 and 23).
 
-    Seven views (HARD_VIEWS: next to the photon sphere, inside the horizon, region III's sky, γ ≈ 1400,
-    a 1° zoom on the edge), each sampled on a 32 × 24 grid of pixel centres of the window's 800 × 600
-    view. Every method's rays are compared with the **reference**, the exact evaluation (elliptic φ∞,
-    five-point f, ``optics.trace`` without a table), itself checked against 40-digit quadrature
-    (``relviz.quadrature``) on a few sky rays per view. Errors: φ∞ (rad), the sky position in pixels
-    (the sky direction's angle to the reference over the reference's change of sky direction per pixel,
-    from steps of 1e-4 px), 1 + z and f (relative; f where it is below the cap), and the count of rays
-    whose origin (sky, other sky, white hole, horizon) differs. The tables' f error grows as
-    c/|sin φ∞| toward the Einstein rings; c is reported. The GL rows are the shader's sky directions at
-    every pixel of the 800 × 600 view (float32, and double: PRECISE_DIRECTIONS), supersampling's the
-    rendered image against 4 × 4 samples per pixel (rms of the 8-bit sRGB values, /255).
+    The views (bench_views: HARD_VIEWS and HARDER_VIEWS: the ordinary view; next to the photon sphere;
+    inside the horizon; region III's sky; γ ≈ 1400; zooms on the edges with a pixel 1e-9 or 1e-12 rad
+    from each; a fast geodesic whose view crosses the edge; deep zooms looking away), in the window's
+    800 × 600 view. **The reference is the exact evaluation** (elliptic φ∞, five-point f,
+    ``optics.trace`` without a table) of every pixel centre. The GL methods — relviz's shader in
+    float32 and double (``Renderer.sky_directions(view, precise)``), the peers
+    (relviz.render.peers) — are compared with it on every pixel; the CPU methods (tables, the naive
+    integrator) on a sample: the frame's HARDEST pixels nearest an edge and of the highest image
+    order, and a GRID; the exact φ∞ itself against QUADRATURE_DIGITS-digit quadrature
+    (``relviz.quadrature``) on every sky ray of that sample. Errors: φ∞ (rad), the sky position in
+    pixels (the sky direction's angle to the reference over the reference's change of sky direction
+    per pixel, from steps of 1e-4 px or a quarter of the distance to the edge), 1 + z and f
+    (relative; f where it is below the cap), and the count of rays whose origin (sky, other sky, white
+    hole, horizon; GL: a sky or none) differs. The tables' f error grows as c/|sin φ∞| toward the
+    Einstein rings; c is reported. Supersampling: the rendered image of HARD_VIEWS against 4 × 4
+    samples per pixel (rms of the 8-bit sRGB values, /255).
 
     ``python -m relviz.bench [--json FILE] [--plot PNG]`` runs these views alone and draws
-    docs/images/bench_hard_views.png (error against cost per method).
+    docs/images/bench_hard_views.png (error against cost per method, the peers among them).
     """
-    views = [view_benchmark(name, renderer) for name in HARD_VIEWS]
+    peer_renderer = PeerRenderer(renderer) if renderer is not None else None
+    views = [view_benchmark(name, renderer, peer_renderer) for name in bench_views()]
+    hard = [v for v in views if v["view"] != ORDINARY_VIEW]
     summary = {"exact vs quadrature": {"phi_rad": max(v["exact"]["phi_rad"] for v in views),
                                        "f_rel": max(v["exact"]["f_rel"] for v in views),
                                        "ms_per_mray": statistics.median(v["exact"]["ms_per_mray"] for v in views)}}
@@ -600,12 +765,34 @@ def hard_view_benchmark(renderer=None) -> dict:
         summary[f"table {samples}"] = _worst([dict(v["tables"][i], view=v["view"]) for v in views])
     for i, tol in enumerate(NAIVE_TOLERANCES):
         summary[f"naive RK4 tol {tol:g}"] = _worst([dict(v["naive"][i], view=v["view"]) for v in views])
+    peers = {}
     if renderer is not None:
         for i, precision in enumerate(("float32", "double")):
             summary[f"GLSL {precision}"] = _worst([dict(v["gl"][i], view=v["view"]) for v in views])
         for i, s in enumerate(SUPERSAMPLES):
-            summary[f"supersample {s}x{s}"] = _worst([dict(v["supersampling"][i], view=v["view"]) for v in views])
-    return {"window": f"{WINDOW[0]}x{WINDOW[1]}", "grid": f"{GRID[0]}x{GRID[1]}", "views": views, "summary": summary}
+            summary[f"supersample {s}x{s}"] = _worst([dict(v["supersampling"][i], view=v["view"])
+                                                     for v in views if "supersampling" in v])
+        peers = peer_summary(views, hard)
+    return {"window": f"{WINDOW[0]}x{WINDOW[1]}", "grid": f"{GRID[0]}x{GRID[1]}", "hardest": HARDEST,
+            "views": views, "summary": summary, "peers": peers}
+
+
+def peer_summary(views: list[dict], hard: list[dict]) -> dict:
+    """Per GL method (relviz's float32 and double, each peer): its row on the ordinary view and its
+    worst over the hard views it can draw, with the views it cannot."""
+    methods = {f"relviz GLSL {precision}": [(v, v["gl"][i]) for v in views]
+               for i, precision in enumerate(("float32", "double"))}
+    for i, peer in enumerate(PEERS):
+        methods[f"{peer.name} {peer.setting}"] = [(v, v["peers"][i]) for v in views]
+    out = {}
+    for method, pairs in methods.items():
+        ordinary = next((row for v, row in pairs if v["view"] == ORDINARY_VIEW), None)
+        drawn = [dict(row, view=v["view"]) for v, row in pairs if v in hard and "cannot" not in row]
+        worst = _worst([{k: x for k, x in row.items() if k not in ("peer", "setting", "precision")} for row in drawn])
+        out[method] = {"ordinary": {k: x for k, x in ordinary.items() if k not in ("peer", "setting", "precision")},
+                       "hard": worst, "hard_views_drawn": len(drawn),
+                       "cannot": sorted({f"{v['view']}: {row['cannot']}" for v, row in pairs if "cannot" in row})}
+    return out
 
 
 def format_hard_views(result: dict) -> str:
