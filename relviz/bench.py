@@ -124,7 +124,8 @@ def black_background_benchmark(renderer, frames: int = 15) -> list[dict]:
     scenes = {"black, every effect off": plain.with_changes({**black, **off}),
               "Milky Way, every effect off": plain.with_changes(off),
               "black, every effect on": plain.with_changes(black),
-              "black, maximal extension (the white hole)": plain.with_changes({**black, "spacetime.extension": "maximal"}),
+              "black, maximal extension (the white hole)": plain.with_changes({**black,
+                                                                                "spacetime.extension": "maximal"}),
               "black, stars to V 8": bench_scene().with_changes(black)}
     rows = []
     for name, scene in scenes.items():
@@ -307,7 +308,8 @@ def run_bench(width: int = 1024, height: int = 1024, frames: int = 15) -> dict:
     with Renderer(width, height) as renderer:
         baseline = baseline_benchmark(renderer, frames)
         scenes = [bench_scene(8.0).with_changes({"sky.stars": False}), bench_scene(8.0), bench_scene(14.0)]
-        result = {"size": f"{width}x{height}", "baseline_ms_median": baseline[0], "baseline_work_ms_median": baseline[1],
+        result = {"size": f"{width}x{height}", "baseline_ms_median": baseline[0],
+                  "baseline_work_ms_median": baseline[1],
                   "frames": [frame_benchmark(renderer, s, frames) for s in scenes]}
         result["black_background"] = black_background_benchmark(renderer, frames)
         view = View.from_scene(scene)
@@ -341,7 +343,8 @@ def format_bench(result: dict) -> str:
     black = result.get("black_background")
     if black:
         off, off_draw = black[0]["work_ms_median"], black[0]["draw_work_ms_median"]
-        lines.append(f"black background (sky.background = none), falling; work in ms and × the first row's ({black[0]['frame']}):")
+        lines.append("black background (sky.background = none), falling; work in ms and × the first row's "
+                     f"({black[0]['frame']}):")
         lines += [f"  {row['frame']:<42} frame work {row['work_ms_median']:.1f} ({row['work_ms_median'] / off:.2f}x)"
                   f"   draw work {row['draw_work_ms_median']:.1f} ({row['draw_work_ms_median'] / off_draw:.2f}x)"
                   for row in black]
@@ -367,7 +370,8 @@ def format_bench(result: dict) -> str:
         lines.append(format_hard_views(result["hard_views"]))
     lines.append("deflection tables (512 samples), error up to 1e-6 rad from the edges, against the exact φ∞:")
     for row in result.get("tables", []):
-        lines.append(f"  r = {row['r']:<8g} build {row['build_ms_median']:.2f} ms   max error {row['max_error_rad']:.2g} rad"
+        lines.append(f"  r = {row['r']:<8g} build {row['build_ms_median']:.2f} ms   "
+                     f"max error {row['max_error_rad']:.2g} rad"
                      f"   ({row['branches']} branch{'es' if row['branches'] > 1 else ''})")
     return "\n".join(lines)
 
@@ -408,7 +412,7 @@ HARD_VIEWS = {
 
 @dataclass(frozen=True)
 class EdgeAim:
-    """A view turned (its pitch solved for) so that the pixel at AIM_PIXEL sees the ray ``eps`` rad
+    """A view turned (its pitch solved for) so that the pixel at aim_pixel sees the ray ``eps`` rad
     (look angle in the free-fall frame P) inside an edge on its sky's side: edge "a", our sky's
     silhouette (ψ_a − eps), or "b", region III's inside the horizon (ψ_b + eps)."""
 
@@ -417,7 +421,12 @@ class EdgeAim:
     eps: float
 
 
-AIM_PIXEL = (WINDOW[0] / 2 + 0.5, WINDOW[1] / 2 + 0.5)
+
+
+def aim_pixel(width: int, height: int) -> tuple[float, float]:
+    """The pixel centre an EdgeAim aims: the one right of and below the image's centre."""
+    return width // 2 + 0.5, height // 2 + 0.5
+
 _GEODESIC_150 = {"motion": "geodesic", "r": 50.0, "energy": 150.0, "direction": "in"}
 ORDINARY_VIEW = "ordinary: the bench's view at 800×600"
 HARDER_VIEWS = {  # issue 23: the hard views made hard
@@ -465,25 +474,19 @@ def hard_view(name: str) -> View:
 
 
 def aimed_scene(aim: EdgeAim) -> Scene:
-    """The aim's scene, its pitch solved by secant steps (float64: to a few ulp of the look angle)."""
-    base = Scene.from_dict(aim.scene)
+    """The aim's scene looking away, its yaw solved (brentq on [0°, 180°], where the aim pixel's ψ
+    grows from 0 to π) so that the pixel at aim_pixel sees the target look angle, to a few ulp of the
+    yaw (the reached distance to the edge is measured and reported: nearest_sky_edge_rad)."""
+    base = Scene.from_dict(aim.scene).with_changes({"camera.look": "away", "camera.pitch": 0.0})
     psi_a, psi_b = critical_look_angles(View.from_scene(base).observer.r)
     target = psi_a - aim.eps if aim.edge == "a" else psi_b + aim.eps
-    look = "away" if target < np.pi / 2 else "hole"
-    start = np.degrees(target if look == "away" else np.pi - target)
 
-    def miss(pitch):
-        view = View.from_scene(base.with_changes({"camera.look": look, "camera.pitch": float(pitch)}))
-        return float(trace_pixels(view, *AIM_PIXEL, *WINDOW, effects=_phi_only(view)).psi) - target
+    def miss(yaw):
+        view = View.from_scene(base.with_changes({"camera.yaw": float(yaw)}))
+        return float(trace_pixels(view, *aim_pixel(*WINDOW), *WINDOW, effects=_phi_only(view)).psi) - target
 
-    p0, p1 = start, start + 1e-4
-    f0, f1 = miss(p0), miss(p1)
-    for _ in range(40):
-        if f1 == 0.0 or f1 == f0:
-            break
-        p0, p1, f0 = p1, p1 - f1 * (p1 - p0) / (f1 - f0), f1
-        f1 = miss(p1)
-    return base.with_changes({"camera.look": look, "camera.pitch": float(p1)})
+    yaw = brentq(miss, 0.0, 180.0, xtol=1e-15, rtol=8.9e-16, maxiter=200)
+    return base.with_changes({"camera.yaw": float(yaw)})
 
 
 def edge_distance(r: float, psi):
@@ -591,12 +594,16 @@ def _worst(rows: list[dict]) -> dict:
 
 def quadrature_check(view: View, reference) -> dict:
     """The reference's own φ∞ against QUADRATURE_DIGITS-digit quadrature on every sky ray of the
-    sample, its f on QUADRATURE_F_RAYS of them (the first: the hardest)."""
+    sample, its f on the QUADRATURE_F_RAYS of them nearest an edge that f's quadrature can reach."""
     r = view.observer.r
     sky = np.flatnonzero(_from_sky(reference.origin).ravel())
     psi = reference.psi.ravel()[sky]
     phi = np.array([mp_azimuth(r, p, QUADRATURE_DIGITS) for p in psi])
-    f_psi = psi[:QUADRATURE_F_RAYS]
+    # f's quadrature differentiates φ∞ by a central step of 10^(−digits/3) rad: on rays at least
+    # 10⁴ steps from an edge (its error ~ (step/distance)² < 1e-8), the nearest of them first
+    distance = edge_distance(r, psi)
+    clear = np.flatnonzero(distance > 1e4 * 10.0 ** -(QUADRATURE_DIGITS // 3))
+    f_psi = psi[clear[np.argsort(distance[clear], kind="stable")][:QUADRATURE_F_RAYS]]
     f = np.array([mp_lens_factor(r, p, QUADRATURE_DIGITS) for p in f_psi])
     got_f = _exact_lensing_amplification(r, f_psi, sky_azimuth(r, f_psi))
     return {"phi_rad": float(np.max(np.abs(reference.phi_inf.ravel()[sky] - phi), initial=0.0)),
@@ -639,13 +646,14 @@ def view_benchmark(name: str, renderer=None, peer_renderer=None) -> dict:
            "exact": {"ms_per_mray": exact_ms / rays_count * 1e6, **quadrature_check(view, reference)}}
     out["tables"] = []
     for samples in TABLE_SAMPLES:
-        table, build_ms = _timed(lambda: DeflectionTable.build(view.observer.r, samples))
-        rays, lookup_ms = _timed(lambda: trace_pixels(view, px, py, width, height, table))
+        table, build_ms = _timed(lambda samples=samples: DeflectionTable.build(view.observer.r, samples))
+        rays, lookup_ms = _timed(lambda table=table: trace_pixels(view, px, py, width, height, table))
         out["tables"].append({"samples": samples, "build_ms": build_ms, "ms_per_mray": lookup_ms / rays_count * 1e6,
                               **compare_rays(reference, rays, per_pixel, view.to_sky)})
     out["naive"] = naive_benchmark(view, reference, per_pixel)
     if renderer is not None:
         out["gl"] = gl_benchmark(renderer, view, frame, frame_scale)
+        out["gl_chosen"] = chosen_precision(renderer, view)
         if name in HARD_VIEWS:
             out["supersampling"] = supersampling_benchmark(renderer, view)
         out["peers"] = peer_benchmark(peer_renderer or PeerRenderer(renderer), view, frame, frame_scale)
@@ -696,7 +704,7 @@ def gl_benchmark(renderer, view: View, frame, frame_scale) -> list[dict]:
     """The shader's sky directions on every pixel of the window, float32 and double, against the frame."""
     rows = []
     for precise in (False, True):
-        directions, ms = _timed(lambda: renderer.sky_directions(view, precise), TIMING_REPEATS)
+        directions, ms = _timed(lambda precise=precise: renderer.sky_directions(view, precise), TIMING_REPEATS)
         rows.append({"precision": "double" if precise else "float32", "ms": ms,
                      "ms_per_mray": ms / frame.psi.size * 1e6,
                      **frame_errors(directions, frame, frame_scale, view.to_sky)})
@@ -713,7 +721,7 @@ def peer_benchmark(peer_renderer, view: View, frame, frame_scale) -> list[dict]:
             rows.append({"peer": peer.name, "setting": peer.setting, "cannot": why})
             continue
         peer_renderer.sky_directions(view, peer)  # compile, and the texture built and uploaded once
-        result, ms = _timed(lambda: peer_renderer.sky_directions(view, peer), TIMING_REPEATS)
+        result, ms = _timed(lambda peer=peer: peer_renderer.sky_directions(view, peer), TIMING_REPEATS)
         rows.append({"peer": peer.name, "setting": peer.setting, "ms": ms, "ms_per_mray": ms / frame.psi.size * 1e6,
                      **frame_errors(result[..., :3], frame, frame_scale, view.to_sky, result[..., 3])})
     return rows
@@ -725,7 +733,7 @@ def supersampling_benchmark(renderer, view: View) -> list[dict]:
     reference = renderer.render(scene.with_changes({"render.supersample": SUPERSAMPLE_REFERENCE})).astype(float)
     rows = []
     for s in SUPERSAMPLES:
-        image, ms = _timed(lambda: renderer.render(scene.with_changes({"render.supersample": s})))
+        image, ms = _timed(lambda s=s: renderer.render(scene.with_changes({"render.supersample": s})))
         rows.append({"supersample": s, "ms": ms,
                      "image_rms": float(np.sqrt(np.mean((image.astype(float) - reference) ** 2)) / 255.0)})
     return rows
@@ -773,33 +781,94 @@ def hard_view_benchmark(renderer=None) -> dict:
             summary[f"supersample {s}x{s}"] = _worst([dict(v["supersampling"][i], view=v["view"])
                                                      for v in views if "supersampling" in v])
         peers = peer_summary(views, hard)
-    return {"window": f"{WINDOW[0]}x{WINDOW[1]}", "grid": f"{GRID[0]}x{GRID[1]}", "hardest": HARDEST,
-            "views": views, "summary": summary, "peers": peers}
+    out = {"window": f"{WINDOW[0]}x{WINDOW[1]}", "grid": f"{GRID[0]}x{GRID[1]}", "hardest": HARDEST,
+           "views": views, "summary": summary, "peers": peers}
+    if peers:
+        out["relviz_place"] = relviz_place(views, hard)
+    return out
+
+
+def chosen_precision(renderer, view: View) -> str:
+    """Which of the GL rows the renderer draws the view in (relviz.render.precision's choice): the
+    precision whose directions its own pass reproduces bit for bit."""
+    drawn = renderer.sky_directions(view)
+    return "double" if np.array_equal(drawn, renderer.sky_directions(view, True)) else "float32"
+
+
+RELVIZ_AS_DRAWN = "relviz GLSL (as drawn)"
+
+
+def _gl_methods(views: list[dict]) -> dict:
+    """Per GL method, its (view, row) pairs: relviz's float32 and double, relviz as it draws each view
+    (the precision it chooses), each peer."""
+    methods = {f"relviz GLSL {precision}": [(v, v["gl"][i]) for v in views]
+               for i, precision in enumerate(("float32", "double"))}
+    methods[RELVIZ_AS_DRAWN] = [(v, dict(v["gl"][v["gl_chosen"] == "double"], chosen=v["gl_chosen"])) for v in views]
+    for i, peer in enumerate(PEERS):
+        methods[f"{peer.name} {peer.setting}"] = [(v, v["peers"][i]) for v in views]
+    return methods
 
 
 def peer_summary(views: list[dict], hard: list[dict]) -> dict:
-    """Per GL method (relviz's float32 and double, each peer): its row on the ordinary view and its
-    worst over the hard views it can draw, with the views it cannot."""
-    methods = {f"relviz GLSL {precision}": [(v, v["gl"][i]) for v in views]
-               for i, precision in enumerate(("float32", "double"))}
-    for i, peer in enumerate(PEERS):
-        methods[f"{peer.name} {peer.setting}"] = [(v, v["peers"][i]) for v in views]
+    """Per GL method (relviz's float32, double and as drawn, each peer): its row on the ordinary view,
+    its worst over the hard views it can draw (worst_view: where its position error is largest), and
+    the views it cannot draw, with why."""
+    out = {}
+    hard_names = {v["view"] for v in hard}
+    for method, pairs in _gl_methods(views).items():
+        strip = ("peer", "setting", "precision", "chosen")
+        ordinary = next((row for v, row in pairs if v["view"] == ORDINARY_VIEW), None)
+        drawn = [dict({k: x for k, x in row.items() if k not in strip}, view=v["view"])
+                 for v, row in pairs if v["view"] in hard_names and "cannot" not in row]
+        entry = {"ordinary": {k: x for k, x in ordinary.items() if k not in strip} if ordinary else None,
+                 "hard": _worst(drawn) if drawn else None, "hard_views_drawn": len(drawn),
+                 "cannot": [f"{v['view']}: {row['cannot']}" for v, row in pairs if "cannot" in row]}
+        if drawn:
+            entry["hard"]["worst_view"] = max(drawn, key=lambda row: row["position_px"])["view"]
+        out[method] = entry
+    return out
+
+
+def relviz_place(views: list[dict], hard: list[dict]) -> dict:
+    """relviz (as drawn) among the peers, as ratios measured in the run: each peer's frame time and
+    position error over relviz's, and both's wrong-origin pixels, on the ordinary view and over the
+    hard views the peer can draw (the median frame time and the worst error of each, on the same
+    views)."""
+    methods = _gl_methods(views)
+    ours = {v["view"]: row for v, row in methods[RELVIZ_AS_DRAWN]}
+    hard_names = {v["view"] for v in hard}
     out = {}
     for method, pairs in methods.items():
-        ordinary = next((row for v, row in pairs if v["view"] == ORDINARY_VIEW), None)
-        drawn = [dict(row, view=v["view"]) for v, row in pairs if v in hard and "cannot" not in row]
-        worst = _worst([{k: x for k, x in row.items() if k not in ("peer", "setting", "precision")} for row in drawn])
-        out[method] = {"ordinary": {k: x for k, x in ordinary.items() if k not in ("peer", "setting", "precision")},
-                       "hard": worst, "hard_views_drawn": len(drawn),
-                       "cannot": sorted({f"{v['view']}: {row['cannot']}" for v, row in pairs if "cannot" in row})}
+        if method.startswith("relviz"):
+            continue
+        row = {}
+        for part, keep in (("ordinary", lambda name: name == ORDINARY_VIEW), ("hard", hard_names.__contains__)):
+            both = [(theirs, ours[v["view"]]) for v, theirs in pairs if keep(v["view"]) and "cannot" not in theirs]
+            if not both:
+                continue
+            theirs_ms = statistics.median(t["ms"] for t, _ in both)
+            ours_ms = statistics.median(o["ms"] for _, o in both)
+            theirs_px = max(t["position_px"] for t, _ in both)
+            ours_px = max(o["position_px"] for _, o in both)
+            row[part] = {"views": len(both), "ms_ratio": theirs_ms / ours_ms,
+                         "position_ratio": theirs_px / max(ours_px, 1e-12),
+                         "position_px": [theirs_px, ours_px],
+                         "origin_differs": [sum(t["origin_differs"] for t, _ in both),
+                                            sum(o["origin_differs"] for _, o in both)]}
+        out[method] = row
     return out
 
 
 def format_hard_views(result: dict) -> str:
-    """The summary table: each method's cost and its worst errors over the hard views."""
-    lines = [f"hard views ({len(result['views'])}: {', '.join(v['view'] for v in result['views'])}), "
-             f"{result['grid']} pixel centres of the {result['window']} window; worst over the views; reference: "
-             "the exact evaluation (itself vs 40-digit quadrature, first row); GL and supersampling: every pixel",
+    """The summary table (each method's cost and its worst errors over the views), the views' own
+    hardness, and the peers' table (format_peers)."""
+    sample = result["views"][0]["rays"] if result["views"] else 0
+    lines = [f"hard views ({len(result['views'])}, in the {result['window']} window; worst over the views). "
+             f"Reference: the exact evaluation of every pixel centre. GL rows: every pixel "
+             f"({result['views'][0]['pixels'] if result['views'] else 0} per view); tables, naive RK4: a sample of "
+             f"≈{sample} pixel centres per view (the {result['hardest']} nearest an edge, the {result['hardest']} "
+             f"of the highest image order, a {result['grid']} grid); the exact φ∞ against "
+             f"{QUADRATURE_DIGITS}-digit quadrature on every sky ray of that sample (first row)",
              f"  {'method':<24} {'cost':>32} {'φ∞ rad':>9} {'pos px':>9} {'1+z rel':>9} {'f rel':>9} "
              f"{'f·|sin φ∞|':>10} {'origin≠':>7}"]
 
@@ -816,6 +885,63 @@ def format_hard_views(result: dict) -> str:
         lines.append(f"  {method:<24} {cost:>32} {cell(row, 'phi_rad')} {cell(row, 'position_px')} "
                      f"{cell(row, 'one_plus_z_rel')} {cell(row, 'f_rel')} {cell(row, 'f_ring_coefficient', 10)} "
                      f"{origins}{extra}")
+    lines.append("  the views: nearest sky ray to an edge (rad, in P), highest image order seen, the exact path's "
+                 "φ∞ against quadrature (rad, rays checked)")
+    for v in result["views"]:
+        lines.append(f"    {v['view']:<62} edge {v['nearest_sky_edge_rad']:8.2g}  order {v['max_order']:2d}  "
+                     f"quadrature {v['exact']['phi_rad']:.1g} on {v['exact']['rays']}")
+    if result.get("peers"):
+        lines.append(format_peers(result))
+    return "\n".join(lines)
+
+
+def _peer_cell(row: dict) -> str:
+    if "cannot" in row:
+        return "cannot: " + row["cannot"].split(":")[0]
+    return f"{row['position_px']:.2g} px / {row['origin_differs']}"
+
+
+def format_peers(result: dict) -> str:
+    """The peers' table: every GL method on the ordinary view and its worst over the hard views it can
+    draw (frame time, position px, wrong-origin pixels, 1 + z), per view, and relviz's place as ratios."""
+    peers = result["peers"]
+    lines = [f"peers beside relviz: every pixel of the {result['window']} window, the same GL, the same exact "
+             f"reference; ms: median of {TIMING_REPEATS} passes with read-back; hard: worst over the hard views the "
+             "method can draw (ms: their median)",
+             f"  {'method':<44} {'ordinary: ms':>12} {'pos px':>8} {'origin≠':>7} {'1+z rel':>8} | "
+             f"{'hard: views':>11} {'ms':>6} {'pos px':>8} {'origin≠':>7} {'1+z rel':>8}  cannot draw"]
+
+    def part(row, width):
+        if not row:
+            return " " * width
+        z = f"{row['one_plus_z_rel']:>8.1g}" if "one_plus_z_rel" in row else f"{'—':>8}"
+        return f"{row['ms']:>{width - 26}.0f} {row['position_px']:>8.2g} {row['origin_differs']:>7d} {z}"
+
+    for method, entry in peers.items():
+        cannot = f"{len(entry['cannot'])} views" if entry["cannot"] else "—"
+        lines.append(f"  {method:<44} {part(entry['ordinary'], 39)} | {entry['hard_views_drawn']:>11d} "
+                     f"{part(entry['hard'], 32)}  {cannot}")
+    reasons = sorted({why.split(": ", 1)[1] for entry in peers.values() for why in entry["cannot"]})
+    for why in reasons:
+        lines.append(f"    cannot draw: {why}")
+    lines.append("  per view (position px / wrong-origin pixels):")
+    methods = list(_gl_methods(result["views"]))
+    short = {m: m.replace("per-pixel integrator (oseiskar)", "integrator").replace(
+        "deflection texture (Bruneton)", "texture").replace("relviz GLSL ", "relviz ") for m in methods}
+    lines.append(f"    {'view':<40} " + " ".join(f"{short[m][:22]:>22}" for m in methods))
+    for v in result["views"]:
+        cells = [_peer_cell(pairs[0][1]) for pairs in _gl_methods([v]).values()]
+        lines.append(f"    {v['view'][:40]:<40} " + " ".join(f"{c[:22]:>22}" for c in cells))
+    place = result.get("relviz_place", {})
+    if place:
+        lines.append("  relviz's place (as drawn), ratios in this run (peer ÷ relviz; origin≠: peer, relviz):")
+        for method, row in place.items():
+            text = "; ".join(f"{part} ({p['views']} view{'s' * (p['views'] > 1)}): time {p['ms_ratio']:.2f}×, "
+                             f"position error {p['position_ratio']:.3g}× ({p['position_px'][0]:.2g} vs "
+                             f"{p['position_px'][1]:.2g} px), "
+                             f"origin≠ {p['origin_differs'][0]} vs {p['origin_differs'][1]}"
+                             for part, p in row.items())
+            lines.append(f"    {method}: {text}")
     return "\n".join(lines)
 
 

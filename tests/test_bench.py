@@ -8,19 +8,30 @@ import subprocess
 import pytest
 
 import relviz.bench
+import numpy as np
+
 from relviz.bench import (bench_scene, format_bench, format_hard_views, frame_benchmark, hard_view_benchmark,
                           hard_views_main, movie_benchmark, window_benchmark)
+from relviz.scene import Scene
+from relviz.view import View
+
+
+def _small_bench(monkeypatch, views=2, harder=()):
+    """The bench shrunk to seconds: `views` of HARD_VIEWS and these HARDER_VIEWS, a 40×30 window, a
+    4×3 grid, two tables, one tolerance, two naive rays, one f quadrature, one timing pass."""
+    names = list(relviz.bench.HARD_VIEWS)[:views]
+    monkeypatch.setattr(relviz.bench, "HARD_VIEWS", {name: relviz.bench.HARD_VIEWS[name] for name in names})
+    monkeypatch.setattr(relviz.bench, "HARDER_VIEWS", {name: relviz.bench.HARDER_VIEWS[name] for name in harder})
+    for name, value in (("WINDOW", (40, 30)), ("GRID", (4, 3)), ("HARDEST", 2), ("TABLE_SAMPLES", (64, 512)),
+                        ("NAIVE_TOLERANCES", (1e-6,)), ("NAIVE_RAYS", 2), ("QUADRATURE_F_RAYS", 1),
+                        ("TIMING_REPEATS", 1), ("SUPERSAMPLES", (1,)), ("SUPERSAMPLE_REFERENCE", 2)):
+        monkeypatch.setattr(relviz.bench, name, value)
 
 
 @pytest.fixture()
 def small_hard_views(monkeypatch):
-    """hard_view_benchmark on two of the views, two tables, one tolerance, without GL: a second, not minutes."""
-    names = list(relviz.bench.HARD_VIEWS)[:2]
-    monkeypatch.setattr(relviz.bench, "HARD_VIEWS", {name: relviz.bench.HARD_VIEWS[name] for name in names})
-    monkeypatch.setattr(relviz.bench, "TABLE_SAMPLES", (64, 512))
-    monkeypatch.setattr(relviz.bench, "NAIVE_TOLERANCES", (1e-6,))
-    monkeypatch.setattr(relviz.bench, "NAIVE_RAYS", 2)
-    monkeypatch.setattr(relviz.bench, "QUADRATURE_RAYS", 1)
+    """hard_view_benchmark on two of the views without GL: seconds, not minutes."""
+    _small_bench(monkeypatch)
     return lambda renderer=None: hard_view_benchmark(None)
 
 
@@ -100,3 +111,105 @@ def test_an_output_that_cannot_be_written_after_the_run_is_one_line(small_hard_v
     assert hard_views_main(["--json", str(out)]) == 2
     assert capsys.readouterr().err.strip().splitlines() == [
         f"python -m relviz.bench: error: {out}: cannot write (a folder on its path is a file); nothing was written"]
+
+
+# -- the peers (issue 23) -------------------------------------------------------------------------
+
+def _gl(width, height):
+    from relviz.render.context import NoOpenGLError
+    from relviz.render.gl import Renderer
+
+    try:
+        return Renderer(width, height)
+    except NoOpenGLError as error:
+        pytest.skip(str(error))
+
+
+def test_the_integrator_peer_converges_to_the_exact_deflection_as_its_steps_grow():
+    """oseiskar's method (a fixed number of leapfrog steps per pixel) is second order: each doubling of
+    the steps divides its sky error by ≈ 4 on rays ≥ 0.05 rad from the edge, down to float32's floor."""
+    from relviz.render.peers import PeerRenderer, integrator
+
+    width, height = 24, 18
+    view = View.from_scene(Scene.from_dict({"observer": {"motion": "static", "r": 8.0},
+                                            "camera": {"look": "hole", "fov": 90.0}}))
+    px, py = relviz.bench.every_pixel(width, height)
+    exact = relviz.bench.trace_pixels(view, px, py, width, height)
+    far = relviz.bench._from_sky(exact.origin) & (relviz.bench.edge_distance(view.observer.r, exact.psi) > 0.05)
+    assert far.sum() > 100
+    expected = exact.sky_direction[far] @ view.to_sky.T
+    errors = []
+    with _gl(width, height) as renderer:
+        peers = PeerRenderer(renderer)
+        for steps in (25, 50, 100, 200, 400, 800):
+            got = peers.sky_directions(view, integrator(steps))[..., :3][far]
+            errors.append(float(np.max(relviz.bench.angle_between(got, expected))))
+    assert errors[0] > 1e-3  # 25 steps over two turns: visibly off
+    for coarse, fine in zip(errors, errors[1:]):
+        assert 2.5 < coarse / fine < 6.0, errors  # second order: 4
+    assert errors[-1] < 3e-5, errors
+
+
+def test_the_texture_peers_deflection_is_the_exact_one_at_its_nodes():
+    """Bruneton's Δ(e, u) texture (the one the shader reads) against relviz's exact φ∞ (elliptic,
+    float64) at every node off its ends (u = 0: the observer at infinity; u = 1: on the horizon): the
+    ray of inverse impact parameter e (units r_s) seen by the static observer at r = 2/u looking out,
+    sin ψ_s = u√(1 − u)/e, carried to the free-fall frame; Δ = φ∞ − δ with cot δ = √(1 − u) cot ψ_s.
+    Tolerance 1e-5 rad: float32's half ulp (≤ 5e-7 at |Δ| ≤ 14) and the 3-point Gauss–Legendre
+    panels' error where the integrand peaks (near-critical rays at their apsis, measured 2e-6); a
+    wrong mapping or branch errs by ≥ 1e-2. (The bench measures the bilinear reading's error.)"""
+    from relviz.physics.rays import sky_azimuth
+    from relviz.physics.spacetime import aberrate
+    from relviz.render.peers import MU, apsis, deflection_texture, texel_e2
+
+    table = deflection_texture()
+    size = table.shape[0]
+    nodes = np.arange(size) / (size - 1.0)
+    e2 = texel_e2(nodes)[None, :]
+    y = nodes[:, None]
+    c = np.sqrt(2.0 / 3.0) + np.sqrt(1.0 / 3.0)
+    w = y * c - np.sqrt(2.0 / 3.0)
+    u = np.where(e2 < MU, apsis(np.minimum(e2, MU)) * (1.0 - (1.0 - y) ** 2), 2.0 / 3.0 + np.sign(w) * w * w)
+    u, e2 = np.broadcast_arrays(u, e2)
+    inside = (u > 0.0) & (u < 1.0)
+    u, e2, got = u[inside], e2[inside], table.astype(float)[inside]
+    sin_s = np.minimum(u * np.sqrt(1.0 - u) / np.sqrt(e2), 1.0)
+    cos_s = np.sqrt(1.0 - sin_s**2)
+    r = 2.0 / u
+    n_p, _ = aberrate(np.stack([cos_s, sin_s, 0 * u], -1), np.stack([np.sqrt(2.0 / r), 0 * u, 0 * u], -1))
+    psi_p = np.arctan2(n_p[:, 1], n_p[:, 0])
+    exact = sky_azimuth(r, psi_p) - np.arctan2(sin_s, np.sqrt(1.0 - u) * cos_s)
+    assert np.all(np.isfinite(exact)) and np.ptp(exact) > 1.0  # the strong field is among the nodes
+    assert np.max(np.abs(got - exact)) < 1e-5
+
+
+def test_the_bench_json_has_every_gl_method_and_the_peers_rows(monkeypatch, tmp_path, capsys):
+    """One table: relviz's rows and each peer's on the ordinary view and the hard views, a row that
+    says why where a peer cannot draw the view (inside the horizon), relviz's place as ratios."""
+    from relviz.render.peers import PEERS
+
+    _small_bench(monkeypatch, views=3, harder=(relviz.bench.ORDINARY_VIEW,))  # r = 3 ± 1e-6, r = 1.5
+    out = tmp_path / "hard.json"
+    assert hard_views_main(["--json", str(out)]) == 0
+    result = json.loads(out.read_text(encoding="utf-8"))
+    methods = ["relviz GLSL float32", "relviz GLSL double", relviz.bench.RELVIZ_AS_DRAWN] + [
+        f"{peer.name} {peer.setting}" for peer in PEERS]
+    assert list(result["peers"]) == methods
+    for method in methods:
+        entry = result["peers"][method]
+        assert entry["ordinary"]["ms"] > 0 and entry["ordinary"]["position_px"] >= 0
+        assert entry["ordinary"]["origin_differs"] >= 0
+    for view in result["views"]:
+        assert [row["peer"] + " " + row["setting"] for row in view["peers"]] == methods[3:]
+        inside = view["r"] < 2.0
+        assert all(("cannot" in row) == inside for row in view["peers"])
+        if inside:
+            assert all("inside the horizon" in row["cannot"] for row in view["peers"])
+        else:
+            assert all("one_plus_z_rel" in row for row in view["peers"])
+    peer = methods[-1]
+    assert len(result["peers"][peer]["cannot"]) == 1 and result["peers"][peer]["hard_views_drawn"] == 2
+    assert set(result["relviz_place"]) == set(methods[3:])
+    assert {"ms_ratio", "position_ratio"} <= set(result["relviz_place"][peer]["ordinary"])
+    printed = capsys.readouterr().out
+    assert "relviz's place" in printed and "cannot draw: observer inside the horizon" in printed
