@@ -428,7 +428,7 @@ def aim_pixel(width: int, height: int) -> tuple[float, float]:
     return width // 2 + 0.5, height // 2 + 0.5
 
 _GEODESIC_150 = {"motion": "geodesic", "r": 50.0, "energy": 150.0, "direction": "in"}
-ORDINARY_VIEW = "ordinary: the bench's view at 800×600"
+ORDINARY_VIEW = "ordinary: the bench's view (free fall at r = 20, 90°)"
 HARDER_VIEWS = {  # issue 23: the hard views made hard
     ORDINARY_VIEW: lambda: bench_scene().with_changes({"sky.stars": False}),
     "static r = 30, 1e-9 from the edge, 0.01°": EdgeAim(
@@ -455,6 +455,9 @@ HARDER_VIEWS = {  # issue 23: the hard views made hard
     "free fall r = 1000 away, pitch and yaw 2.5°, 3°": dict(observer={"motion": "free-fall", "r": 1000.0},
                                                           camera={"look": "away", "pitch": 2.5, "yaw": 2.5,
                                                                   "fov": 3.0}),
+    "free fall r = 1000 away, pitch and yaw 2.5°, 0.05°": dict(observer={"motion": "free-fall", "r": 1000.0},
+                                                             camera={"look": "away", "pitch": 2.5, "yaw": 2.5,
+                                                                     "fov": 0.05}),
 }
 """Views of issue 23: the ordinary view, rays within 1e-9 and 1e-12 rad of each edge (orders ≥ 3 at
 r = 3 ± 1e-6), a fast observer whose rays cross the edge, deep zooms looking away from any edge."""
@@ -704,6 +707,7 @@ def gl_benchmark(renderer, view: View, frame, frame_scale) -> list[dict]:
     """The shader's sky directions on every pixel of the window, float32 and double, against the frame."""
     rows = []
     for precise in (False, True):
+        renderer.sky_directions(view, precise)  # compile the program first
         directions, ms = _timed(lambda precise=precise: renderer.sky_directions(view, precise), TIMING_REPEATS)
         rows.append({"precision": "double" if precise else "float32", "ms": ms,
                      "ms_per_mray": ms / frame.psi.size * 1e6,
@@ -897,7 +901,7 @@ def format_hard_views(result: dict) -> str:
 
 def _peer_cell(row: dict) -> str:
     if "cannot" in row:
-        return "cannot: " + row["cannot"].split(":")[0]
+        return "cannot: " + row["cannot"].split(":")[0]  # the reason's short form
     return f"{row['position_px']:.2g} px / {row['origin_differs']}"
 
 
@@ -918,7 +922,8 @@ def format_peers(result: dict) -> str:
         return f"{row['ms']:>{width - 26}.0f} {row['position_px']:>8.2g} {row['origin_differs']:>7d} {z}"
 
     for method, entry in peers.items():
-        cannot = f"{len(entry['cannot'])} views" if entry["cannot"] else "—"
+        count = len(entry["cannot"])
+        cannot = f"{count} view{'s' * (count > 1)}" if count else "—"
         lines.append(f"  {method:<44} {part(entry['ordinary'], 39)} | {entry['hard_views_drawn']:>11d} "
                      f"{part(entry['hard'], 32)}  {cannot}")
     reasons = sorted({why.split(": ", 1)[1] for entry in peers.values() for why in entry["cannot"]})
@@ -928,10 +933,10 @@ def format_peers(result: dict) -> str:
     methods = list(_gl_methods(result["views"]))
     short = {m: m.replace("per-pixel integrator (oseiskar)", "integrator").replace(
         "deflection texture (Bruneton)", "texture").replace("relviz GLSL ", "relviz ") for m in methods}
-    lines.append(f"    {'view':<40} " + " ".join(f"{short[m][:22]:>22}" for m in methods))
+    lines.append(f"    {'view':<40} " + " ".join(f"{short[m][:26]:>26}" for m in methods))
     for v in result["views"]:
         cells = [_peer_cell(pairs[0][1]) for pairs in _gl_methods([v]).values()]
-        lines.append(f"    {v['view'][:40]:<40} " + " ".join(f"{c[:22]:>22}" for c in cells))
+        lines.append(f"    {v['view'][:40]:<40} " + " ".join(f"{c[:26]:>26}" for c in cells))
     place = result.get("relviz_place", {})
     if place:
         lines.append("  relviz's place (as drawn), ratios in this run (peer ÷ relviz; origin≠: peer, relviz):")
@@ -947,35 +952,59 @@ def format_peers(result: dict) -> str:
 
 def plot_hard_views(result: dict, path) -> None:
     """docs/images/bench_hard_views.png: worst position error (px) against cost (ms per 10⁶ rays), one
-    series per method family."""
+    series per method family; the GL methods (relviz's shader, the peers) on every pixel, filled: the
+    worst over the hard views each can draw, hollow: the ordinary view."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    families = {"table": [], "naive RK4": [], "GLSL": []}  # the exact row has no position: its line below
+    families = {"table": [], "naive RK4": []}  # the exact row has no position: its line below
     for method, row in result["summary"].items():
         family = next((f for f in families if method.startswith(f)), None)
         if family is not None and "position_px" in row:
             families[family].append((row["ms_per_mray"], max(row["position_px"], 1e-9), method))
+    gl = {"relviz GLSL": [], "per-pixel integrator (oseiskar)": [], "deflection texture (Bruneton)": []}
+    for method, entry in result.get("peers", {}).items():
+        family = next(f for f in gl if method.startswith(f))
+        gl[family].append((method, entry))
     exact = result["summary"]["exact vs quadrature"]
-    figure, axes = plt.subplots(figsize=(7, 4.5), dpi=110)
+    figure, axes = plt.subplots(figsize=(8, 5.2), dpi=110)
+    colours = iter(plt.rcParams["axes.prop_cycle"].by_key()["color"])
     for family, points in families.items():
+        colour = next(colours)
         if points:
             x, y, labels = zip(*points)
-            axes.plot(x, y, "o-", label=family)
+            axes.plot(x, y, "o-", color=colour, label=f"{family} (numpy, sampled rays)")
             for xi, yi, label in points:
                 axes.annotate(label.replace(family, "").strip() or label, (xi, yi), fontsize=7,
                               xytext=(3, 3), textcoords="offset points")
+    for family, methods in gl.items():
+        colour = next(colours)
+        for part, marker, fill in (("hard", "s", colour), ("ordinary", "s", "none")):
+            points = [(entry[part]["ms_per_mray"], max(entry[part]["position_px"], 1e-9),
+                       method.replace(family, "").strip()) for method, entry in methods if entry.get(part)]
+            points = [p for p in points if p[2] != "(as drawn)"]
+            if not points:
+                continue
+            x, y, labels = zip(*points)
+            axes.plot(x, y, marker=marker, ls="-" if part == "hard" else ":", color=colour, mfc=fill,
+                      label=f"{family} (GL, every pixel)" if part == "hard" else None)
+            for xi, yi, label in points:
+                axes.annotate(label, (xi, yi), fontsize=7, xytext=(3, -9 if part == "ordinary" else 3),
+                              textcoords="offset points", color=colour)
     axes.axvline(exact["ms_per_mray"], color="grey", ls="--", lw=0.8)
     axes.text(exact["ms_per_mray"], 0.03, " exact (the reference)", fontsize=7, rotation=90,
               transform=axes.get_xaxis_transform())
+    axes.axhline(0.05, color="grey", ls=":", lw=0.8)
+    axes.text(0.01, 0.05, "0.05 px", fontsize=7, transform=axes.get_yaxis_transform(), va="bottom")
     axes.set_xscale("log")
     axes.set_yscale("log")
-    axes.set_xlabel("cost (ms per 10⁶ rays; GL: the 800×600 pass on this machine's llvmpipe)")
-    axes.set_ylabel("worst sky position error (px at 800×600)")
-    axes.set_title("relviz bench: hard views, error against cost")
-    axes.legend(fontsize=8)
+    axes.set_xlabel(f"cost (ms per 10⁶ rays; GL: the {result['window']} pass with read-back, this machine's GL)")
+    axes.set_ylabel(f"worst sky position error (px at {result['window']})")
+    axes.set_title("relviz bench: error against cost (filled: worst over the hard views a method can draw; "
+                   "hollow: the ordinary view)", fontsize=9)
+    axes.legend(fontsize=7, loc="lower left")
     axes.grid(True, which="both", lw=0.3)
     figure.tight_layout()
     figure.savefig(path)

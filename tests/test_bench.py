@@ -212,4 +212,4 @@ def test_the_bench_json_has_every_gl_method_and_the_peers_rows(monkeypatch, tmp_
     assert set(result["relviz_place"]) == set(methods[3:])
     assert {"ms_ratio", "position_ratio"} <= set(result["relviz_place"][peer]["ordinary"])
     printed = capsys.readouterr().out
-    assert "relviz's place" in printed and "cannot draw: observer inside the horizon" in printed
+    assert "relviz's place" in printed and "cannot draw: inside the horizon" in printed

@@ -3,11 +3,14 @@ programs beside relviz's own (issue 23; no code of theirs is used):
 
 - the per-pixel integrator (oseiskar/black-hole, its physics notes): the photon orbit equation
   u'' + u = 3u² integrated in every pixel with a fixed number of steps over two turns
-  (shaders/peer_integrator.glsl; its published quality settings are 40, 100 and 200 steps);
+  (shaders/peer_integrator.glsl, leapfrog steps in φ), measured at 40, 100 and 200 steps (its shader's
+  MAX_REVOLUTIONS is 2; its README notes that its low step counts bend the rays a little too much);
 - the precomputed deflection texture (Bruneton, arXiv:2010.08735, "Real-time high-quality rendering of
   non-rotating black holes"): the deflection Δ(e, u) of rays from infinity in a 512 × 512 float
   texture at the paper's non-linear coordinates, read with bilinear filtering
-  (shaders/peer_textures.glsl; the texture from ``deflection_texture``).
+  (shaders/peer_textures.glsl; the texture from ``deflection_texture``). The paper's second texture,
+  the inverse radius U(e, φ), finds where a ray meets the accretion disc; relviz's scenes have no
+  disc, so only the deflection is read here.
 
 Both start, as their authors' renderers do, from the static observer's frame (the camera's Lorentz
 transformation to it; relviz's projections are given them), so they cannot express an observer inside the horizon
@@ -51,7 +54,7 @@ def integrator(steps: int) -> Peer:
 
 
 TEXTURES = Peer("deflection texture (Bruneton)", f"{DEFLECTION_TEXTURE_SIZE}² texture", "peer_textures.glsl")
-INTEGRATOR_STEPS = (40, 100, 200)  # oseiskar's fast, medium and high quality
+INTEGRATOR_STEPS = (40, 100, 200)  # fixed step counts of the order a real-time integrator affords
 PEERS = tuple(integrator(steps) for steps in INTEGRATOR_STEPS) + (TEXTURES,)
 
 
@@ -59,13 +62,13 @@ def cannot_express(view: View) -> str | None:
     """Why the peers cannot draw this view (None: they can)."""
     scene = view.scene
     if view.observer.flat or not scene.effects.lensing:
-        return "flat spacetime or lensing off: not a black hole"
+        return "flat or lensing off: no black hole to draw"
     if view.observer.r <= 2.0:
-        return "observer inside the horizon: no static frame to start the ray from"
+        return "inside the horizon: no static frame to start the ray from"
     if scene.spacetime.extension == "maximal":
-        return "maximal extension: no white hole or region III"
+        return "maximal extension: no white hole, no region III"
     if not scene.effects.aberration:
-        return "aberration off: the camera is always Lorentz-transformed"
+        return "aberration off: their camera is always Lorentz-transformed"
     return None
 
 
