@@ -609,9 +609,28 @@ def quadrature_check(view: View, reference) -> dict:
     f_psi = psi[clear[np.argsort(distance[clear], kind="stable")][:QUADRATURE_F_RAYS]]
     f = np.array([mp_lens_factor(r, p, QUADRATURE_DIGITS) for p in f_psi])
     got_f = _exact_lensing_amplification(r, f_psi, sky_azimuth(r, f_psi))
-    return {"phi_rad": float(np.max(np.abs(reference.phi_inf.ravel()[sky] - phi), initial=0.0)),
+    error = np.abs(reference.phi_inf.ravel()[sky] - phi)
+    return {"phi_rad": float(np.max(error, initial=0.0)),
+            "phi_in_conditioning": float(np.max(error / phi_conditioning(r, psi), initial=0.0)),
             "f_rel": float(np.max(np.abs(got_f / f - 1.0), initial=0.0)), "rays": int(len(psi)),
             "f_rays": int(len(f_psi))}
+
+
+def phi_conditioning(r: float, psi) -> np.ndarray:
+    """What the rounding of the inputs alone moves φ∞ by: |dφ∞/dψ| (ulp(ψ) + |dψ_e/dr| ulp(r)) +
+    ulp(φ∞), with the slope from central steps of a tenth of the distance to the edge (at most 1e-6
+    and a tenth of the distance to the axes) and dψ_e/dr that of the nearest edge. Near an edge
+    φ∞ ≈ −ln(distance): the float64 evaluation's error there is this times a few."""
+    psi = np.asarray(psi, dtype=float)
+    distance = edge_distance(r, psi)
+    h = np.minimum.reduce([0.1 * distance, np.full_like(psi, 1e-6), 0.1 * psi, 0.1 * (np.pi - psi)])
+    slope = np.abs(sky_azimuth(r, psi + h) - sky_azimuth(r, psi - h)) / (2.0 * h)
+    dr = 1e-7 * r
+    edges = (np.array(critical_look_angles(r + dr)) - np.array(critical_look_angles(r - dr))) / (2.0 * dr)
+    psi_a, psi_b = critical_look_angles(r)
+    nearer_b = (r < 2.0) & (np.abs(psi - psi_b) < np.abs(psi - psi_a))
+    moves = np.where(nearer_b, abs(edges[1]), abs(edges[0]))
+    return slope * (np.spacing(psi) + moves * np.spacing(r)) + np.spacing(np.abs(sky_azimuth(r, psi)))
 
 
 def _sample(frame, view: View, width: int, height: int):
@@ -696,7 +715,7 @@ def frame_errors(directions, frame, frame_scale, to_sky, one_plus_z=None) -> dic
     gl_sky = np.linalg.norm(directions, axis=-1) > 0.5
     both = from_sky & gl_sky
     error = angle_between(directions[both], (frame.sky_direction @ to_sky.T)[both]) / frame_scale[both]
-    out = {"origin_differs": int(np.count_nonzero(gl_sky != from_sky)),
+    out = {"origin_differs": int(np.count_nonzero(gl_sky != from_sky)), "sky_pixels": int(both.sum()),
            "position_px": float(np.max(error, initial=0.0))}
     if one_plus_z is not None:
         out["one_plus_z_rel"] = float(np.max(np.abs(one_plus_z[both] / frame.one_plus_z[both] - 1.0), initial=0.0))
@@ -771,6 +790,7 @@ def hard_view_benchmark(renderer=None) -> dict:
     views = [view_benchmark(name, renderer, peer_renderer) for name in bench_views()]
     hard = [v for v in views if v["view"] != ORDINARY_VIEW]
     summary = {"exact vs quadrature": {"phi_rad": max(v["exact"]["phi_rad"] for v in views),
+                                       "phi_in_conditioning": max(v["exact"]["phi_in_conditioning"] for v in views),
                                        "f_rel": max(v["exact"]["f_rel"] for v in views),
                                        "ms_per_mray": statistics.median(v["exact"]["ms_per_mray"] for v in views)}}
     for i, samples in enumerate(TABLE_SAMPLES):
@@ -834,10 +854,11 @@ def peer_summary(views: list[dict], hard: list[dict]) -> dict:
 
 
 def relviz_place(views: list[dict], hard: list[dict]) -> dict:
-    """relviz (as drawn) among the peers, as ratios measured in the run: each peer's frame time and
-    position error over relviz's, and both's wrong-origin pixels, on the ordinary view and over the
-    hard views the peer can draw (the median frame time and the worst error of each, on the same
-    views)."""
+    """relviz (as drawn) among the peers, as ratios measured in the run, peer ÷ relviz, on the ordinary
+    view and over the hard views the peer can draw: the frame time's ratio (median over the views), the
+    position error's ratio per view (its median, and on how many views relviz's error is the
+    smaller; views where either has no pixel from a sky in common with the reference are left out),
+    and both's wrong-origin pixels summed."""
     methods = _gl_methods(views)
     ours = {v["view"]: row for v, row in methods[RELVIZ_AS_DRAWN]}
     hard_names = {v["view"] for v in hard}
@@ -850,13 +871,12 @@ def relviz_place(views: list[dict], hard: list[dict]) -> dict:
             both = [(theirs, ours[v["view"]]) for v, theirs in pairs if keep(v["view"]) and "cannot" not in theirs]
             if not both:
                 continue
-            theirs_ms = statistics.median(t["ms"] for t, _ in both)
-            ours_ms = statistics.median(o["ms"] for _, o in both)
-            theirs_px = max(t["position_px"] for t, _ in both)
-            ours_px = max(o["position_px"] for _, o in both)
-            row[part] = {"views": len(both), "ms_ratio": theirs_ms / ours_ms,
-                         "position_ratio": theirs_px / max(ours_px, 1e-12),
-                         "position_px": [theirs_px, ours_px],
+            placed = [(t["position_px"], o["position_px"]) for t, o in both
+                      if t.get("sky_pixels", 1) and o.get("sky_pixels", 1)]
+            ratios = [t / max(o, 1e-12) for t, o in placed]
+            row[part] = {"views": len(both), "ms_ratio": statistics.median(t["ms"] / o["ms"] for t, o in both),
+                         "position_ratio_median": statistics.median(ratios) if ratios else None,
+                         "relviz_smaller_error": sum(o < t for t, o in placed), "views_compared": len(placed),
                          "origin_differs": [sum(t["origin_differs"] for t, _ in both),
                                             sum(o["origin_differs"] for _, o in both)]}
         out[method] = row
@@ -890,10 +910,11 @@ def format_hard_views(result: dict) -> str:
                      f"{cell(row, 'one_plus_z_rel')} {cell(row, 'f_rel')} {cell(row, 'f_ring_coefficient', 10)} "
                      f"{origins}{extra}")
     lines.append("  the views: nearest sky ray to an edge (rad, in P), highest image order seen, the exact path's "
-                 "φ∞ against quadrature (rad, rays checked)")
+                 "φ∞ against quadrature on every sampled sky ray (rad; × what the rounding of r and ψ moves φ∞ by)")
     for v in result["views"]:
         lines.append(f"    {v['view']:<62} edge {v['nearest_sky_edge_rad']:8.2g}  order {v['max_order']:2d}  "
-                     f"quadrature {v['exact']['phi_rad']:.1g} on {v['exact']['rays']}")
+                     f"quadrature {v['exact']['phi_rad']:.1g} rad ({v['exact']['phi_in_conditioning']:.2g} × the "
+                     f"inputs' rounding) on {v['exact']['rays']}")
     if result.get("peers"):
         lines.append(format_peers(result))
     return "\n".join(lines)
@@ -902,7 +923,12 @@ def format_hard_views(result: dict) -> str:
 def _peer_cell(row: dict) -> str:
     if "cannot" in row:
         return "cannot: " + row["cannot"].split(":")[0]  # the reason's short form
-    return f"{row['position_px']:.2g} px / {row['origin_differs']}"
+    position = f"{row['position_px']:.2g} px" if row.get("sky_pixels", 1) else "no sky px"
+    return f"{position} / {row['origin_differs']}"
+
+
+def _ratio(value) -> str:
+    return "—" if value is None else f"{value:.3g}"
 
 
 def format_peers(result: dict) -> str:
@@ -939,11 +965,12 @@ def format_peers(result: dict) -> str:
         lines.append(f"    {v['view'][:40]:<40} " + " ".join(f"{c[:26]:>26}" for c in cells))
     place = result.get("relviz_place", {})
     if place:
-        lines.append("  relviz's place (as drawn), ratios in this run (peer ÷ relviz; origin≠: peer, relviz):")
+        lines.append("  relviz's place (as drawn), ratios in this run, peer ÷ relviz (medians over the views; "
+                     "origin≠: peer's, relviz's):")
         for method, row in place.items():
             text = "; ".join(f"{part} ({p['views']} view{'s' * (p['views'] > 1)}): time {p['ms_ratio']:.2f}×, "
-                             f"position error {p['position_ratio']:.3g}× ({p['position_px'][0]:.2g} vs "
-                             f"{p['position_px'][1]:.2g} px), "
+                             f"position error {_ratio(p['position_ratio_median'])}× (relviz's smaller on "
+                             f"{p['relviz_smaller_error']} of {p['views_compared']}), "
                              f"origin≠ {p['origin_differs'][0]} vs {p['origin_differs'][1]}"
                              for part, p in row.items())
             lines.append(f"    {method}: {text}")

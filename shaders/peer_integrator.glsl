@@ -25,7 +25,7 @@ void main() {
         write_ray(n.x > 0.0, 0.0, n, kin);
         return;
     }
-    float du = -u * sqrt(1.0 - 2.0 * u) * n.x / across;
+    float du = -u * u_lapse * n.x / across;  // u_lapse = √(1 − 2u)
     float h = MAX_TURNS * 2.0 * PI / float(STEPS);
     float phi = 0.0;
     float a = acceleration(u);

@@ -45,9 +45,9 @@ void main() {
     vec3 n = static_direction(kin);
     float u = 2.0 / u_r;
     float across = length(n.yz);
-    float delta = atan(across, sqrt(1.0 - u) * n.x);  // coordinate angle from e_r
-    float du = -u * sqrt(1.0 - u) * n.x / max(across, 1e-30);
-    float e2 = du * du + u * u * (1.0 - u);
+    float delta = atan(across, u_lapse * n.x);  // coordinate angle from e_r (u_lapse = √(1 − u))
+    float du = -u * u_lapse * n.x / max(across, 1e-30);
+    float e2 = du * du + u * u * (u_lapse * u_lapse);
     if (e2 < MU && u > 2.0 / 3.0) {  // inside the photon sphere and bound: falls
         write_ray(false, 0.0, n, kin);
         return;

@@ -210,6 +210,6 @@ def test_the_bench_json_has_every_gl_method_and_the_peers_rows(monkeypatch, tmp_
     peer = methods[-1]
     assert len(result["peers"][peer]["cannot"]) == 1 and result["peers"][peer]["hard_views_drawn"] == 2
     assert set(result["relviz_place"]) == set(methods[3:])
-    assert {"ms_ratio", "position_ratio"} <= set(result["relviz_place"][peer]["ordinary"])
+    assert {"ms_ratio", "position_ratio_median"} <= set(result["relviz_place"][peer]["ordinary"])
     printed = capsys.readouterr().out
     assert "relviz's place" in printed and "cannot draw: inside the horizon" in printed

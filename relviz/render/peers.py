@@ -13,7 +13,8 @@ programs beside relviz's own (issue 23; no code of theirs is used):
   disc, so only the deflection is read here.
 
 Both start, as their authors' renderers do, from the static observer's frame (the camera's Lorentz
-transformation to it; relviz's projections are given them), so they cannot express an observer inside the horizon
+transformation to it, ``to_static``, one float32 matrix product per pixel; relviz's projections are
+given them), so they cannot express an observer inside the horizon
 (no static frame, and their ray starts at u < 1/2), the maximal extension (no white hole, no region
 III), nor flat spacetime, lensing or aberration switched off: ``cannot_express`` says which.
 """
@@ -27,8 +28,8 @@ import moderngl
 import numpy as np
 
 from relviz.physics.camera import _plane_scale
+from relviz.physics.spacetime import lorentz_factor
 from relviz.physics.table import EDGE_DISTANCE, LINEAR_SCALE
-from relviz.render.passes import _boost_uniform, _unit_or_zero
 from relviz.view import View
 
 MU = 4.0 / 27.0
@@ -126,6 +127,27 @@ def _deflection_columns(e2, size: int, substeps: int) -> np.ndarray:
     return phi - np.arctan2(u, u_dot)
 
 
+def boost(v) -> np.ndarray:
+    """The 4 × 4 Lorentz transformation of (t, x, y, z) from a frame moving at velocity v (|v| < 1) to
+    the frame it moves in: t = γ(t' + v·x'), x = x' + (γ − 1)(v̂·x')v̂ + γ v t'. γ − 1 is taken as
+    γ²v²/(γ + 1), without cancellation for small v."""
+    v = np.asarray(v, dtype=float)
+    v2 = float(v @ v)
+    gamma = float(lorentz_factor(v))
+    out = np.eye(4)
+    out[0, 0] = gamma
+    out[0, 1:] = out[1:, 0] = gamma * v
+    out[1:, 1:] += (gamma * gamma / (gamma + 1.0)) * np.outer(v, v) if v2 > 0 else 0.0
+    return out
+
+
+def to_static(view: View) -> np.ndarray:
+    """The observer's frame → the static frame E, in float64: B(−u_E) B(v) (the observer moves at v in
+    the free-fall frame P, P at −u_E in E); the identity for a static observer, to rounding."""
+    observer = view.observer
+    return boost(-observer.effects_frame_velocity) @ boost(observer.velocity)
+
+
 class PeerRenderer:
     """The peers' programs in a relviz Renderer's context, drawing into its float target."""
 
@@ -170,9 +192,8 @@ class PeerRenderer:
         values = {"u_camera": tuple(view.camera_basis.T.ravel()), "u_to_sky": tuple(view.to_sky.T.ravel()),
                   "u_size": (float(width), float(height)), "u_r": float(observer.r),
                   "u_plane_scale": _plane_scale(camera.fov, camera.projection) / (width / 2.0),
-                  "u_observer_direction": tuple(_unit_or_zero(observer.velocity)),
-                  "u_observer_boost": _boost_uniform(observer.velocity),
-                  "u_static_boost": _boost_uniform(observer.effects_frame_velocity)}
+                  "u_to_static": tuple(to_static(view).T.ravel()),
+                  "u_lapse": float(np.sqrt((observer.r - 2.0) / observer.r))}  # r − 2: exact
         for name, value in values.items():
             if name in program:
                 program[name] = value
