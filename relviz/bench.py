@@ -978,9 +978,10 @@ def format_peers(result: dict) -> str:
 
 
 def plot_hard_views(result: dict, path) -> None:
-    """docs/images/bench_hard_views.png: worst position error (px) against cost (ms per 10⁶ rays), one
-    series per method family; the GL methods (relviz's shader, the peers) on every pixel, filled: the
-    worst over the hard views each can draw, hollow: the ordinary view."""
+    """docs/images/bench_hard_views.png: position error (px) against cost (ms per 10⁶ rays), one series
+    per method family: the CPU methods' worst over the views; the GL methods (relviz's shader, the
+    peers) on every pixel, filled: the median over the hard views each can draw, with a bar up to
+    their worst; hollow: the ordinary view."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -1006,20 +1007,28 @@ def plot_hard_views(result: dict, path) -> None:
             for xi, yi, label in points:
                 axes.annotate(label.replace(family, "").strip() or label, (xi, yi), fontsize=7,
                               xytext=(3, 3), textcoords="offset points")
+    per_view = _gl_methods(result["views"]) if result.get("peers") else {}
+    hard = {v["view"] for v in result["views"] if v["view"] != ORDINARY_VIEW}
     for family, methods in gl.items():
         colour = next(colours)
-        for part, marker, fill in (("hard", "s", colour), ("ordinary", "s", "none")):
-            points = [(entry[part]["ms_per_mray"], max(entry[part]["position_px"], 1e-9),
-                       method.replace(family, "").strip()) for method, entry in methods if entry.get(part)]
-            points = [p for p in points if p[2] != "(as drawn)"]
-            if not points:
-                continue
-            x, y, labels = zip(*points)
-            axes.plot(x, y, marker=marker, ls="-" if part == "hard" else ":", color=colour, mfc=fill,
-                      label=f"{family} (GL, every pixel)" if part == "hard" else None)
-            for xi, yi, label in points:
-                axes.annotate(label, (xi, yi), fontsize=7, xytext=(3, -9 if part == "ordinary" else 3),
-                              textcoords="offset points", color=colour)
+        methods = [(method, entry) for method, entry in methods if not method.endswith("(as drawn)")]
+        medians = []
+        for method, entry in methods:
+            if entry.get("hard"):
+                errors = [row["position_px"] for v, row in per_view[method]
+                          if v["view"] in hard and "cannot" not in row and row.get("sky_pixels", 1)]
+                medians.append((entry["hard"]["ms_per_mray"], max(statistics.median(errors), 1e-9),
+                                max(entry["hard"]["position_px"], 1e-9), method.replace(family, "").strip()))
+        if medians:
+            x, y, worst, labels = zip(*medians)
+            axes.errorbar(x, y, yerr=[[0] * len(y), [w - m for w, m in zip(worst, y)]], fmt="s-", color=colour,
+                          capsize=3, lw=1, label=f"{family} (GL, every pixel)")
+            for xi, yi, label in zip(x, y, labels):
+                axes.annotate(label, (xi, yi), fontsize=7, xytext=(4, 3), textcoords="offset points", color=colour)
+        ordinary = [(entry["ordinary"]["ms_per_mray"], max(entry["ordinary"]["position_px"], 1e-9))
+                    for _, entry in methods if entry.get("ordinary") and "ms_per_mray" in entry["ordinary"]]
+        if ordinary:
+            axes.plot(*zip(*ordinary), "s:", color=colour, mfc="none")
     axes.axvline(exact["ms_per_mray"], color="grey", ls="--", lw=0.8)
     axes.text(exact["ms_per_mray"], 0.03, " exact (the reference)", fontsize=7, rotation=90,
               transform=axes.get_xaxis_transform())
@@ -1028,9 +1037,9 @@ def plot_hard_views(result: dict, path) -> None:
     axes.set_xscale("log")
     axes.set_yscale("log")
     axes.set_xlabel(f"cost (ms per 10⁶ rays; GL: the {result['window']} pass with read-back, this machine's GL)")
-    axes.set_ylabel(f"worst sky position error (px at {result['window']})")
-    axes.set_title("relviz bench: error against cost (filled: worst over the hard views a method can draw; "
-                   "hollow: the ordinary view)", fontsize=9)
+    axes.set_ylabel(f"sky position error (px at {result['window']})")
+    axes.set_title("relviz bench: error against cost. GL: filled, the median over the hard views a method can "
+                   "draw,\nits bar up to the worst of them; hollow, the ordinary view", fontsize=9)
     axes.legend(fontsize=7, loc="lower left")
     axes.grid(True, which="both", lw=0.3)
     figure.tight_layout()
@@ -1045,6 +1054,7 @@ def hard_views_main(argv=None) -> int:
     import argparse
     import json
     import sys
+    from pathlib import Path
 
     from relviz.outputs import PNG, atomic_file, check_output
     from relviz.render.gl import Renderer
@@ -1052,6 +1062,7 @@ def hard_views_main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m relviz.bench", description="the hard views of relviz bench, alone")
     parser.add_argument("--json", help="write the result here (.json)")
     parser.add_argument("--plot", help="draw the error-against-cost plot (PNG) here")
+    parser.add_argument("--from-json", help="no run: print and plot the result an earlier --json wrote")
     args = parser.parse_args(argv)
     try:
         json_path = check_output(args.json, (".json",), "json") if args.json is not None else None
@@ -1059,8 +1070,15 @@ def hard_views_main(argv=None) -> int:
     except ValueError as error:
         print(f"{parser.prog}: error: {error}", file=sys.stderr)
         return 2
-    with Renderer(*WINDOW) as renderer:
-        result = hard_view_benchmark(renderer)
+    if args.from_json is not None:
+        try:
+            result = json.loads(Path(args.from_json).read_text(encoding="utf-8"))
+        except (OSError, ValueError) as error:
+            print(f"{parser.prog}: error: from-json: {error}", file=sys.stderr)
+            return 2
+    else:
+        with Renderer(*WINDOW) as renderer:
+            result = hard_view_benchmark(renderer)
     print(format_hard_views(result))
     try:
         if json_path is not None:

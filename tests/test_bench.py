@@ -100,6 +100,10 @@ def test_hard_views_write_strict_json_and_the_plot(small_hard_views, tmp_path, m
     assert all(method in printed for method in result["summary"])
     assert plot.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["hard.json", "hard.png"]  # no partial files
+    again = tmp_path / "again.png"  # --from-json: the same table and plot without the run
+    monkeypatch.setattr(relviz.bench, "hard_view_benchmark", lambda renderer: pytest.fail("the run started"))
+    assert hard_views_main(["--from-json", str(out), "--plot", str(again)]) == 0
+    assert capsys.readouterr().out == printed and again.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
 
 
 def test_an_output_that_cannot_be_written_after_the_run_is_one_line(small_hard_views, tmp_path, monkeypatch,
