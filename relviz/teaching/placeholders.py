@@ -241,8 +241,28 @@ def _one_plus_z(sight: _Sight, name: str, where: str) -> float:
     return sight.light(sight.direction(where), name)
 
 
+def _intensity(sight: _Sight, name: str, where: str) -> float:
+    """(1 + z)⁻⁴: the bolometric intensity of that light over what a distant observer at rest sees."""
+    return _one_plus_z(sight, name, where) ** -4
+
+
 def _image(sight: _Sight, name: str, object_name: str, k: str) -> float:
     return sight.from_hole(sight.star_image(object_name, int(k), name))
+
+
+def _image_from_edge(sight: _Sight, name: str, object_name: str, k: str) -> float:
+    return _image(sight, name, object_name, k) - _silhouette(sight, name)
+
+
+def _image_magnitude(sight: _Sight, name: str, object_name: str, k: str) -> float:
+    """The image's magnitude minus the star's as seen unlensed from far away, at rest:
+    −2.5 log₁₀(f (1 + z)⁻⁴), the blueshift counted where the scene's intensity effect is on."""
+    direction = sight.star_image(object_name, int(k), name)
+    rays = trace(sight.view.observer, direction[None], sight.scene.effects, sight.scene.spacetime.extension)
+    flux = float(rays.amplification[0])
+    if sight.scene.effects.intensity:
+        flux *= float(rays.one_plus_z[0]) ** -4
+    return -2.5 * math.log10(flux)
 
 
 def _image_amplification(sight: _Sight, name: str, object_name: str, k: str) -> float:
@@ -271,6 +291,8 @@ _MEANINGS = (
     ("one_plus_z.<where>", "1 + z of the light seen at the view's centre, ahead along the motion, behind, "
                            "or from straight away from the hole (where: centre, ahead, behind, away)", "", 3,
      _one_plus_z, False),
+    ("intensity.<where>", "(1 + z)⁻⁴ of that light: its bolometric intensity over what a distant observer at "
+                          "rest sees (where: centre, ahead, behind, away)", "", 2, _intensity, False),
     ("period", "one circular orbit's proper time 2π r²/L", "M", 1, _period, False),
     ("period.far", "one circular orbit as timed from far away (the coordinate time 2π r^(3/2))", "M", 1,
      lambda s, n: _period(s, n, far=True), False),
@@ -278,6 +300,11 @@ _MEANINGS = (
                          "(k = 0 the direct image, 1 the first ghost on the other side …)", "°", 1, _image, False),
     ("image.<Name>.<k>.f", "the lensing amplification f of that image (its solid-angle ratio)", "", 2,
      _image_amplification, False),
+    ("image.<Name>.<k>.from_edge", "how far outside the silhouette's edge that image lies", "°", 2,
+     _image_from_edge, False),
+    ("image.<Name>.<k>.mag", "the image's magnitude minus the star's seen unlensed from far away at rest: "
+                             "−2.5 log₁₀(f (1 + z)⁻⁴), the blueshift counted where the intensity effect is on "
+                             "(negative: brighter)", "", 2, _image_magnitude, False),
 )
 PLACEHOLDERS: Mapping[str, Placeholder] = MappingProxyType({
     pattern: Placeholder(pattern, meaning, unit, decimals, compute, trim)
