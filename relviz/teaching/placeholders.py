@@ -237,6 +237,17 @@ def _period(sight: _Sight, name: str, far: bool = False) -> float:
     return proper * state.ut_cov / (1.0 - 2.0 / state.r) if far else proper
 
 
+def _orbit_setting(sight: _Sight, name: str, field: str) -> float:
+    """A parameter of the observer's orbit as the scene sets it (rₚ, v∞), where its motion has one."""
+    from relviz.scene.model import TRAJECTORY_PARAMETERS
+
+    motion = sight.scene.observer.motion
+    if field not in TRAJECTORY_PARAMETERS.get(motion, ()):
+        having = [key for key, fields in TRAJECTORY_PARAMETERS.items() if field in fields]
+        raise PlaceholderError(name, f"only a {' or '.join(having)} orbit has observer.{field} (this is {motion})")
+    return float(getattr(sight.scene.observer, field))
+
+
 def _one_plus_z(sight: _Sight, name: str, where: str) -> float:
     return sight.light(sight.direction(where), name)
 
@@ -274,6 +285,8 @@ def _image_amplification(sight: _Sight, name: str, object_name: str, k: str) -> 
 _MEANINGS = (
     ("r", "the observer's Schwarzschild radius r", "M", 3, lambda s, n: s.r, True),
     ("tau", "the observer's proper time τ on its trajectory", "M", 1, _tau, True),
+    ("fov", "the camera's field of view: the view's full horizontal opening angle", "°", 1,
+     lambda s, n: float(s.scene.camera.fov), True),
     ("speed", "the observer's speed relative to the static observer there (inside the horizon: to the "
               "free fall from rest at infinity)", "c", 2, _speed, False),
     ("silhouette", "the silhouette's angular radius, from the hole's centre (Synge: sin α = 3√3 √(1 − 2/r)/r "
@@ -291,8 +304,14 @@ _MEANINGS = (
     ("one_plus_z.<where>", "1 + z of the light seen at the view's centre, ahead along the motion, behind, "
                            "or from straight away from the hole (where: centre, ahead, behind, away)", "", 3,
      _one_plus_z, False),
+    ("z.<where>", "the redshift z = (1 + z) − 1 of that light (negative: a blueshift)", "", 3,
+     lambda s, n, where: _one_plus_z(s, n, where) - 1.0, False),
     ("intensity.<where>", "(1 + z)⁻⁴ of that light: its bolometric intensity over what a distant observer at "
                           "rest sees (where: centre, ahead, behind, away)", "", 2, _intensity, False),
+    ("periastron", "the periastron rₚ of a parabolic or hyperbolic orbit (observer.r_periastron)", "M", 3,
+     lambda s, n: _orbit_setting(s, n, "r_periastron"), True),
+    ("v_infinity", "the speed at infinity v∞ of a hyperbolic orbit (observer.v_infinity)", "c", 3,
+     lambda s, n: _orbit_setting(s, n, "v_infinity"), False),
     ("period", "one circular orbit's proper time 2π r²/L", "M", 1, _period, False),
     ("period.far", "one circular orbit as timed from far away (the coordinate time 2π r^(3/2))", "M", 1,
      lambda s, n: _period(s, n, far=True), False),
