@@ -37,7 +37,8 @@ def lesson(name):
 
 
 def text(name, number):
-    return lesson(name).steps[number - 1].text
+    """The step's narration as written: its {placeholders} unresolved (PLACED checks them)."""
+    return lesson(name).steps[number - 1].template.text
 
 
 def scene(name, number, at="start", **changes):
@@ -248,29 +249,19 @@ def r_is(name, number):
 UNIVERSITY = sorted(name for name in lesson_names() if load_lesson(name).level == "university")  # school: test_school_lessons.py
 L00, L01, L02, L03, L04, L05, L06, L07, L08, L09, L10 = UNIVERSITY
 
-# (lesson, step): [(phrase with one {} or {spec}, value computed for that step's scene)]
+# (lesson, step): [(phrase with one {} or {spec}, value computed for that step's scene)]: the numbers
+# written by hand, which no placeholder gives (a literal placeholder in a phrase is written {{name}})
 CLAIMS = {
-    (L00, 1): [("{} times the horizon radius", lambda: NUMBER_WORDS[View.from_scene(scene(L00, 1)).observer.r / 2.0]),
-               ("its edge, {:.1f}° from the centre", lambda: Look(scene(L00, 1)).edge())],
-    (L00, 2): [("as a ring {:.1f}° from the centre", lambda: Look(scene(L00, 2)).ring(math.pi))],
-    (L00, 3): [("1 + z = √(1 − 2/r) = {:.3f}", lambda: Look(scene(L00, 3)).one_plus_z(180.0)),
-               ("(1 + z)⁻⁴ = {:.2f}", lambda: Look(scene(L00, 3)).one_plus_z(180.0) ** -4)],
+    (L00, 1): [("{} times the horizon radius", lambda: NUMBER_WORDS[View.from_scene(scene(L00, 1)).observer.r / 2.0])],
     (L01, 1): [("{:.0f} squares along the equator", lambda: scene(L01, 1).camera.fov / STYLE.square_deg),
                ("squares of {:.0f}° in latitude", lambda: STYLE.square_deg),
-               ("as {:.0f} K black bodies", lambda: STYLE.cap_temperature),
-               ("The view spans {:.0f}° across", lambda: scene(L01, 1).camera.fov)],
-    (L01, 2): [("Moving at {:.1f} c", lambda: scene(L01, 2).observer.speed),
-               ("The same {:.0f}° view", lambda: scene(L01, 2).camera.fov),
-               ("now holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 2)), 45.0))],
-    (L01, 3): [("At {:.1f} c the view", lambda: scene(L01, 3).observer.speed),
-               ("holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 3)), 45.0))],
-    (L01, 4): [("At {:.1f} c the", lambda: scene(L01, 4).observer.speed),
-               ("the {:.0f}° view holds", lambda: scene(L01, 4).camera.fov),
-               ("{:.0f}° apart at rest", lambda: angle_between([0, 0, 1], [0, 0, -1])),
+               ("as {:.0f} K black bodies", lambda: STYLE.cap_temperature)],
+    (L01, 2): [("now holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 2)), 45.0))],
+    (L01, 3): [("holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 3)), 45.0))],
+    (L01, 4): [("{:.0f}° apart at rest", lambda: angle_between([0, 0, 1], [0, 0, -1])),
                ("view holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 4)), 45.0)),
                ("now only {:.1f}° apart", lambda: 2 * seen_angle_from_motion(Look(scene(L01, 4)), 90.0))],
-    (L01, 5): [("√((1 − v)/(1 + v)) = {:.3f}", lambda: Look(scene(L01, 5)).one_plus_z()),
-               ("squares look like {} K", lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
+    (L01, 5): [("squares look like {} K", lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
                ("a {} K black body", lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
                ("the {:.0f} K caps", lambda: STYLE.cap_temperature),
                ("the {:.0f} K squares", lambda: scene(L01, 5).sky.temperature),
@@ -279,216 +270,229 @@ CLAIMS = {
                ("more than {:.1f}° from the motion is", lambda: brentq(
                    lambda a: Look(scene(L01, 5)).one_plus_z(a) - 1.0, 1.0, 179.0, xtol=1e-10)),
                ("at 90°, 1 + z = γ = {:.2f}", lambda: Look(scene(L01, 5)).one_plus_z(90.0))],
-    (L01, 6): [("√((1 + v)/(1 − v)) = {:.2f}", lambda: Look(scene(L01, 6)).one_plus_z()),
-               ("look like {} K black bodies", lambda: thousands(scene(L01, 6).sky.temperature / Look(scene(L01, 6)).one_plus_z(), 3))],
-    (L01, 7): [("ahead is {:.0f} times brighter", lambda: Look(scene(L01, 7)).one_plus_z() ** -4),
-               ("behind {:.0f} times dimmer", lambda: Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z() ** 4),
+    (L01, 6): [("look like {} K black bodies", lambda: thousands(scene(L01, 6).sky.temperature / Look(scene(L01, 6)).one_plus_z(), 3))],
+    (L01, 7): [("behind {:.0f} times dimmer", lambda: Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z() ** 4),
                ("a ratio of {} between", lambda: thousands(
                    (Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z()
                     / Look(scene(L01, 7)).one_plus_z()) ** 4, 2))],
-    (L01, 8): [("from rest to {:.1f} c", lambda: end_value(L01, 8)),
-               ("edges of this {:.0f}° view", lambda: scene(L01, 8).camera.fov),
-               ("view, {:.0f}° from the motion, stay blueshifted", lambda: scene(L01, 8).camera.fov / 2
+    (L01, 8): [("{{fov}} view, {:.0f}° from the motion, stay blueshifted", lambda: scene(L01, 8).camera.fov / 2
                 if Look(scene(L01, 8, "end")).one_plus_z(scene(L01, 8).camera.fov / 2) < 1 else "?"),
-               ("more than {:.1f}° from the motion at 0.9 c", lambda: brentq(
+               ("more than {:.1f}° from the motion at {{speed@end:1}}", lambda: brentq(
                    lambda a: Look(scene(L01, 8, "end")).one_plus_z(a) - 1.0, 1.0, 179.0, xtol=1e-10))],
-    (L02, 2): [("appears, {:.1f}° across", lambda: diameter(Look(scene(L02, 2)))),
-               ("(Synge), α = {:.1f}°", lambda: Look(scene(L02, 2)).edge()),
-               ("Einstein ring, {:.1f}° from the centre", lambda: Look(scene(L02, 2)).ring(math.pi))],
+    (L02, 1): [("latitude {:.1f}°", lambda: -scene(L02, 1).observer.latitude)],
     (L02, 3): [("the south pole, {:.1f}° below", lambda: angle_between(hole_direction(scene(L02, 3)), [0, 0, -1])),
                ("each about {:.0f} times thinner", lambda: (ring_outside_edge(scene(L02, 3), 3)
                                                               / ring_outside_edge(scene(L02, 3), 4)))],
-    (L02, 4): [("√(1 − 2/r) = {:.3f}", lambda: Look(scene(L02, 4)).one_plus_z(180.0)),
-               ("(z = {:.3f})", lambda: Look(scene(L02, 4)).one_plus_z(180.0) - 1),
-               ("The sky is {:.1f} % bluer", lambda: 100 * (1 - Look(scene(L02, 4)).one_plus_z(180.0))),
-               ("(1 + z)⁻⁴ = {:.2f} times brighter", lambda: Look(scene(L02, 4)).one_plus_z(180.0) ** -4)],
-    (L03, 1): [("The silhouette now spans {:.0f}°", lambda: diameter(Look(scene(L03, 1)))),
-               ("its edge is {:.1f}° from the centre", lambda: Look(scene(L03, 1)).edge()),
-               ("√(1 − 2/r) = {:.3f}", lambda: Look(scene(L03, 1)).one_plus_z(180.0)),
-               ("(z = {:.3f})", lambda: Look(scene(L03, 1)).one_plus_z(180.0) - 1),
-               ("(1 + z)⁻⁴ = {:.0f} times brighter", lambda: Look(scene(L03, 1)).one_plus_z(180.0) ** -4)],
-    (L03, 2): [("its edge is {:.0f}° from the hole", lambda: Look(scene(L03, 2)).edge()),
-               ("1 + z = {:.3f}", lambda: Look(scene(L03, 2)).one_plus_z(180.0)),
-               ("(z = {:.3f})", lambda: Look(scene(L03, 2)).one_plus_z(180.0) - 1),
-               ("the sky is {:.0f} times brighter", lambda: Look(scene(L03, 2)).one_plus_z(180.0) ** -4)],
-    (L03, 3): [("its edge is now {:.1f}°", lambda: Look(scene(L03, 3)).edge()),
-               ("in a disc {:.1f}° in radius", lambda: 180.0 - Look(scene(L03, 3)).edge()),
-               ("1 + z = {:.3f}", lambda: Look(scene(L03, 3)).one_plus_z(180.0)),
-               ("(z = {:.3f})", lambda: Look(scene(L03, 3)).one_plus_z(180.0) - 1),
-               ("{:.0f} times brighter", lambda: Look(scene(L03, 3)).one_plus_z(180.0) ** -4)],
-    (L03, 4): [("behind you, {:.1f}° in radius at the end", lambda: Look(scene(L03, 4, "end")).edge()),
-               ("1 + z = {:.3f} there", lambda: Look(scene(L03, 4, "end")).one_plus_z()),
-               ("about {} times the intensity", lambda: thousands(Look(scene(L03, 4, "end")).one_plus_z() ** -4, 2))],
+    (L02, 4): [("The sky is {:.1f} % bluer", lambda: 100 * (1 - Look(scene(L02, 4)).one_plus_z(180.0)))],
+    (L03, 2): [("At r = {:.0f} M light", r_is(L03, 2)), ("its edge is {:.0f}° from the hole", lambda: Look(scene(L03, 2)).edge())],
+    (L03, 3): [("in a disc {:.1f}° in radius", lambda: 180.0 - Look(scene(L03, 3)).edge())],
+    (L03, 4): [("about {} times the intensity", lambda: thousands(Look(scene(L03, 4, "end")).one_plus_z() ** -4, 2))],
+    (L04, 1): [("uniform {:.0f} K glow", lambda: scene(L04, 1).sky.temperature)],
     (L04, 2): [("de-amplified (f = {:.2f})", lambda: Look(scene(L04, 2)).at(180.0)[2]),
-               ("Einstein ring, {:.1f}° from the centre", lambda: Look(scene(L04, 2)).ring(math.pi)),
                ("{:.2f} at 18°", lambda: Look(scene(L04, 2)).at(18.0, 90.0)[2]),
                ("{:.2g} at 10°", lambda: Look(scene(L04, 2)).at(10.0, 90.0)[2])],
-    (L04, 3): [("(which is {:.2f}° from the hole)", lambda: Look(scene(L04, 3, **{"camera.pitch": 0.0})).edge()),
-               ("{:.2f}° outside the edge", lambda: ring_outside_edge(scene(L04, 3, **{"camera.pitch": 0.0}), 2))],
     (L04, 4): [("Sirius lies {:.0f}° from the line of sight", lambda: angle_between(hole_direction(scene(L04, 4)), star(32349))),
-               ("ring, {:.1f}° above the centre", lambda: Look(scene(L04, 4)).image(star(32349), 0)[0]
-                if screen_side(Look(scene(L04, 4)), star(32349), 0) == "above" else "?"),
-               ("and {:.1f}° below it", lambda: Look(scene(L04, 4)).image(star(32349), 1)[0]
-                if screen_side(Look(scene(L04, 4)), star(32349), 1) == "below" else "?"),
+               ("{{image.Sirius.0}} {} the centre", lambda: screen_side(Look(scene(L04, 4)), star(32349), 0)),
+               ("{{image.Sirius.1}} {} it", lambda: screen_side(Look(scene(L04, 4)), star(32349), 1)),
                ("amplified about {:.0f} times", lambda: math.sqrt(Look(scene(L04, 4)).image(star(32349), 0)[1]
                                                                   * Look(scene(L04, 4)).image(star(32349), 1)[1])),
-               ("({:.1f} and", lambda: magnitude(Look(scene(L04, 4)).image(star(32349), 0)[1])),
-               ("and {:.1f} magnitudes)", lambda: magnitude(Look(scene(L04, 4)).image(star(32349), 1)[1])),
-               ("the silhouette, {:.0f}″ and", lambda: 3600 * outside_edge(Look(scene(L04, 4)), star(32349), 3)),
-               ("and {:.0f}″ outside the edge", lambda: 3600 * outside_edge(Look(scene(L04, 4)), star(32349), 2)),
-               ("next to the third ring", lambda: ring_outside_edge(scene(L04, 4), 3)
-                if abs(outside_edge(Look(scene(L04, 4)), star(32349), 2) - ring_outside_edge(scene(L04, 4), 3)) < 1e-3 else "?"),
-               ("{:.1f} and", lambda: -magnitude(Look(scene(L04, 4)).image(star(32349), 2)[1])),
-               ("and {:.1f} magnitudes fainter than Sirius", lambda: -magnitude(Look(scene(L04, 4)).image(star(32349), 3)[1]))],
-    (L05, 1): [("Einstein ring ({:.1f}° from the centre)", lambda: Look(scene(L05, 1)).ring(math.pi)),
-               ("lies only {:.1f}° from the line of sight", lambda: angle_between(hole_direction(scene(L05, 1)), star(32548))),
-               ("amplified {:.0f} and", lambda: Look(scene(L05, 1)).image(star(32548), 0)[1]),
-               ("and {:.0f} times", lambda: Look(scene(L05, 1)).image(star(32548), 1)[1]),
+               ("next to the {} ring", lambda: "third" if abs(outside_edge(Look(scene(L04, 4)), star(32349), 2)
+                                                              - ring_outside_edge(scene(L04, 4), 3)) < 1e-3 else "?")],
+    (L05, 1): [("lies only {:.1f}° from the line of sight", lambda: angle_between(hole_direction(scene(L05, 1)), star(32548))),
                ("({:.1f} magnitudes each)", lambda: magnitude(Look(scene(L05, 1)).image(star(32548), 0)[1])),
-               ("({:.1f} magnitudes each)", lambda: magnitude(Look(scene(L05, 1)).image(star(32548), 1)[1]))],
-    (L05, 2): [("{:.2f}° from the hole (Synge", lambda: Look(scene(L05, 1)).edge()),
-               ("It ends {:.2f}° outside the edge", lambda: Look(scene(L05, 1)).ring(2 * math.pi) - Look(scene(L05, 1)).edge(90.0))],
-    (L05, 3): [("From {:.2f}° down to", lambda: Look(scene(L05, 1)).ring(2 * math.pi) - Look(scene(L05, 1)).edge(90.0)),
-               ("down to {:.2f}° outside", lambda: Look(scene(L05, 1)).ring(3 * math.pi) - Look(scene(L05, 1)).edge(90.0)),
-               ("e^π ≈ {:.0f} times thinner", lambda: math.exp(math.pi))],
-    (L05, 4): [("reaches down to {:.0f}″", lambda: 3600 * (Look(scene(L05, 1)).ring(3 * math.pi) - Look(scene(L05, 1)).edge(90.0))),
-               ("between 37″ and {:.1f}″", lambda: 3600 * (Look(scene(L05, 1)).ring(4 * math.pi) - Look(scene(L05, 1)).edge(90.0))),
-               ("between 1.6″ and {:.2f}″", lambda: 3600 * (Look(scene(L05, 1)).ring(5 * math.pi) - Look(scene(L05, 1)).edge(90.0)))],
-    (L06, 1): [("v = 1/√(r − 2) = {:.3f} c", lambda: speed(scene(L06, 1)))],
-    (L06, 2): [("the sky straight ahead has 1 + z = {:.3f}", lambda: Look(scene(L06, 2)).one_plus_z()),
-               ("√(1 − 2/r) = {:.3f} times", lambda: float(Look(scene(L06, 2)).rays([0.0]).one_plus_z_grav[0])),
+               ("({:.1f} magnitudes each)", lambda: magnitude(Look(scene(L05, 1)).image(star(32548), 1)[1])),
+               ("The {:.0f}th-magnitude star", lambda: float(load_star_catalogue().vmag[
+                   np.flatnonzero(load_star_catalogue().hip == 32548)[0]])),
+               ("Large Magellanic Cloud, {:.0f}° from", lambda: angle_between(hole_direction(scene(L05, 1)), LMC))],
+    (L05, 3): [("e^π ≈ {:.0f} times thinner", lambda: math.exp(math.pi))],
+    (L05, 4): [("now {:.0f} arcminutes across", lambda: 60 * end_value(L05, 4))],
+    (L06, 2): [("√(1 − 2/r) = {:.3f} times", lambda: float(Look(scene(L06, 2)).rays([0.0]).one_plus_z_grav[0])),
                ("√((1 − v)/(1 + v)) = {:.3f}", lambda: float(Look(scene(L06, 2)).rays([0.0]).one_plus_z_kin[0]))],
     (L06, 3): [("you move at {} the speed of light", lambda: "half" if abs(speed(scene(L06, 3)) - 0.5) < 1e-12 else "?"),
-               ("√(2/3) · √(1/3) = {:.3f}", lambda: Look(scene(L06, 3)).one_plus_z()),
-               ("(z = {:.3f})", lambda: Look(scene(L06, 3)).one_plus_z() - 1),
-               ("(1 + z)⁻⁴ = {:.0f} times brighter", lambda: Look(scene(L06, 3)).one_plus_z() ** -4),
-               ("1 + z = √2 = {:.3f}", lambda: Look(scene(L06, 3)).one_plus_z(180.0)),
-               ("(z = +{:.3f})", lambda: Look(scene(L06, 3)).one_plus_z(180.0) - 1)],
+               ("At r = {:.0f} M", r_is(L06, 3))],
     (L06, 4): [("a silhouette {:.0f}° across, centred", lambda: diameter(Look(static(L06, 4)))),
-               ("yours has shrunk to {:.0f}°", lambda: diameter(Look(scene(L06, 4)))),
-               ("its edge {:.0f}° left of the centre", lambda: Look(scene(L06, 4)).edge(180.0)),
+               ("at r = {:.0f} M sees", r_is(L06, 4)),
                ("and {:.0f}° right of it", lambda: Look(scene(L06, 4)).edge(0.0)),
                ("1 + z = {:.2f} 10° left", lambda: Look(scene(L06, 4)).one_plus_z(10.0, 180.0)),
                ("and {:.2f} at the left edge", lambda: Look(scene(L06, 4)).one_plus_z(45.0, 180.0))],
-    (L06, 5): [("2π r √(r − 3) = {:.1f} M", lambda: circular_periods(scene(L06, 5))[0]),
-               ("2π r^(3/2) = {:.1f} M", lambda: circular_periods(scene(L06, 5))[1])],
-    (L07, 1): [("now at r = {:.0f} M", lambda: View.from_scene(scene(L07, 1)).observer.r),
-               ("the silhouette, {:.0f}° across", lambda: np.subtract(*offside(Look(scene(L07, 1)), 180.0)[::-1])),
-               ("{:.0f}° to the side", lambda: np.mean(offside(Look(scene(L07, 1)), 180.0))),
-               ("√(2/r) = {:.2f} c", lambda: speed(scene(L07, 1)))],
+    (L07, 1): [("{:.0f}° to the side", lambda: np.mean(offside(Look(scene(L07, 1)), 180.0))),
+               ("{:.0f} M of proper time before periastron", lambda: -scene(L07, 1).observer.tau)],
     (L07, 2): [("close to {:.0f} M", lambda: marginally_bound()[0]),
                ("(rₚ = {:.0f} M is the marginally", lambda: marginally_bound()[0]),
                ("where L = {:.0f} M", lambda: marginally_bound()[1]),
                ("it turns through {:.0f}°", lambda: swept_deg(scene(L07, 1), -179.0, 0.0))],
-    (L07, 3): [("√(2/rₚ) = {:.3f} c", lambda: speed(scene(L07, 3))),
-               ("grown to {:.0f}° across", lambda: np.subtract(*offside(Look(scene(L07, 3)), 180.0)[::-1])),
-               ("within {:.0f}° of straight ahead", lambda: offside(Look(scene(L07, 3)), 180.0)[0]),
-               ("1 + z = {:.2f} straight ahead", lambda: Look(scene(L07, 3)).one_plus_z())],
-    (L07, 4): [("from {:.0f}° left of", lambda: Look(scene(L07, 4)).edge(180.0)),
-               ("to beyond {}", lambda: "the right edge" if Look(scene(L07, 4)).edge(0.0) > 45.0 else "?"),
+    (L07, 4): [("to beyond {}", lambda: "the right edge" if Look(scene(L07, 4)).edge(0.0) > 45.0 else "?"),
                ("1 + z = {:.2f} at the left edge", lambda: Look(scene(L07, 4)).one_plus_z(45.0, 180.0))],
     (L07, 5): [("{:.0f} M of proper time", lambda: end_tau(L07, 5) - start_tau(L07, 5)),
-               ("from r = {:.0f} M in", lambda: scene(L07, 5).trajectory().state(start_tau(L07, 5)).r),
-               ("out again to r = {:.0f} M", lambda: scene(L07, 5).trajectory().state(end_tau(L07, 5)).r),
                ("turns ({:.0f}°)", lambda: swept_deg(scene(L07, 5), start_tau(L07, 5), end_tau(L07, 5))),
                ("{} full turns", lambda: NUMBER_WORDS[swept_deg(scene(L07, 5), start_tau(L07, 5), end_tau(L07, 5)) // 360])],
     (L08, 1): [("√2/3 = {:.4f} c", lambda: hyperbolic_threshold_speed(3.5)),
-               ("At r = {:.0f} M", lambda: View.from_scene(scene(L08, 1)).observer.r),
-               ("the silhouette is only {:.1f}° across", lambda: np.subtract(*offside(Look(scene(L08, 1)), 180.0)[::-1])),
                ("against {:.1f}° for a static", lambda: diameter(Look(static(L08, 1, **{"camera.look": "hole"}))))],
     (L08, 2): [("{:.0f} M of proper time from", lambda: -start_tau(L08, 2)),
-               ("from r = {:.0f} M, turning", lambda: scene(L08, 2).trajectory().state(start_tau(L08, 2)).r),
                ("turning through {:.0f}°", lambda: swept_deg(scene(L08, 2), start_tau(L08, 2), 0.0))],
-    (L08, 3): [("you move at {:.3f} c", lambda: speed(scene(L08, 3))),
-               ("1/√(rₚ − 2) = {:.3f} c", lambda: 1 / math.sqrt(3.5 - 2)),
-               ("The silhouette spans {:.0f}°", lambda: np.subtract(*offside(Look(scene(L08, 3)), 180.0)[::-1])),
-               ("edge is {:.0f}° from straight ahead", lambda: offside(Look(scene(L08, 3)), 180.0)[0]),
-               ("the sky has 1 + z = {:.2f}", lambda: Look(scene(L08, 3)).one_plus_z())],
-    (L08, 4): [("whose threshold is {:.4f} c", lambda: hyperbolic_threshold_speed(3.1)),
-               ("At r = {:.0f} M the silhouette", lambda: View.from_scene(scene(L08, 4)).observer.r),
-               ("the silhouette is only {:.0f}° across", lambda: np.subtract(*offside(Look(scene(L08, 4)), 180.0)[::-1])),
-               ("to 1 + z = {:.2f}", lambda: Look(scene(L08, 4)).one_plus_z())],
+    (L08, 3): [("1/√(rₚ − 2) = {:.3f} c", lambda: 1 / math.sqrt(3.5 - 2))],
+    (L08, 4): [("whose threshold is {:.4f} c", lambda: hyperbolic_threshold_speed(3.1))],
     (L08, 5): [("{:.0f} M of proper time from", lambda: -start_tau(L08, 5)),
-               ("from r = {:.0f} M, turning", lambda: scene(L08, 5).trajectory().state(start_tau(L08, 5)).r),
                ("turning through {:.0f}°", lambda: swept_deg(scene(L08, 5), start_tau(L08, 5), 0.0))],
-    (L08, 6): [("you move at {:.3f} c", lambda: speed(scene(L08, 6))),
-               ("The silhouette is now {:.0f}° across", lambda: np.subtract(*offside(Look(scene(L08, 6)), 180.0)[::-1])),
-               ("far wider than this {:.0f}° view", lambda: scene(L08, 6).camera.fov
+    (L08, 6): [("far {} than this {{fov}} view", lambda: "wider"
                 if np.subtract(*offside(Look(scene(L08, 6)), 180.0)[::-1]) > scene(L08, 6).camera.fov else "?"),
                ("{} a degree left of straight ahead", lambda: "half" if abs(offside(Look(scene(L08, 6)), 180.0)[0] - 0.5) < 0.25 else "?"),
                ("is seen only {:.0f}° from straight ahead", lambda: seen_away_from_hole(Look(scene(L08, 6)))),
-               ("1 + z = {:.3f}", lambda: Look(scene(L08, 6)).one_plus_z()),
                ("and {} times brighter", lambda: thousands(Look(scene(L08, 6)).one_plus_z() ** -4, 2))],
-    (L09, 1): [("√(2/r) = {:.2f} c", lambda: speed(scene(L09, 1))),
-               ("a silhouette {:.1f}° across", lambda: diameter(Look(scene(L09, 1)))),
-               ("smaller than the {:.1f}° a static", lambda: diameter(Look(static(L09, 1, **{"camera.look": "hole"}))))],
-    (L09, 2): [("you fall at {:.2f} c", lambda: speed(scene(L09, 2))),
-               ("a disc {:.0f}° in radius", lambda: Look(static(L09, 2, **{"camera.look": "away"})).edge()),
-               ("a silhouette only {:.0f}° across", lambda: diameter(Look(scene(L09, 2))))],
+    (L09, 1): [("smaller than the {:.1f}° a static", lambda: diameter(Look(static(L09, 1, **{"camera.look": "hole"}))))],
+    (L09, 2): [("a disc {:.0f}° in radius", lambda: Look(static(L09, 2, **{"camera.look": "away"})).edge())],
     (L09, 3): [("2 arccos(23/31) = {:.1f}°", lambda: diameter(Look(scene(L09, 3, **{"observer.r": 2.0})))),
-               ("now it is {:.1f}°", lambda: diameter(Look(scene(L09, 3)))),
                ("exactly {:.0f} as you cross", lambda: Look(scene(L09, 3, **{"observer.r": 2.0})).one_plus_z(180.0))],
-    (L09, 4): [("from r = 6 M: {:.1f} M of proper time", lambda: scene(L09, 4).trajectory().tau_max),
-               ("the last {} M of it", lambda: "4/3" if abs(scene(L09, 4).trajectory().tau_max
+    (L09, 4): [("the last {} M of it", lambda: "4/3" if abs(scene(L09, 4).trajectory().tau_max
                                                             - tau_at(L09, 4, 2.0) - 4 / 3) < 2e-5 else "?"),
                # (the fall stops at r = 10⁻³, (2/3)(10⁻³)^(3/2)/√2 = 1.5·10⁻⁵ M short of r = 0)
                ("about {:.0f} seconds", lambda: 4e6 * SUN_GM_OVER_C3_S * (
                    scene(L09, 4).trajectory().tau_max - tau_at(L09, 4, 2.0)))],
-    (L09, 5): [("runs {:.0f}° from the centre", lambda: nearest_edge(Look(scene(L09, 5)))),
-               ("fills {:.0f}° of the sky", lambda: 2 * (90.0 - nearest_edge(Look(scene(L09, 5))))),
-               ("1 + √(2/r) = {:.1f}", lambda: Look(scene(L09, 5, **{"camera.look": "backward"})).one_plus_z())],
-    (L10, 1): [("Its silhouette, {:.1f}° across", lambda: diameter(Look(scene(L10, 1))))],
-    (L10, 3): [("the black silhouette spans {:.1f}°", lambda: diameter(Look(scene(L10, 3))))],
+    (L10, 2): [("at {} K, as measured", lambda: thousands(scene(L10, 2).spacetime.white_hole_temperature, 3))],
     (L10, 4): [("in a disc {:.1f}° in radius", lambda: Look(scene(L10, 4)).transitions()[0]),
-               ("√2 − 1 = {:.2f} at the centre", lambda: Look(scene(L10, 4)).one_plus_z()),
-               ("in a ring out to {:.1f}°", lambda: Look(scene(L10, 4)).transitions()[1]),
                ("as a {} K black body", lambda: thousands(scene(L10, 4).spacetime.white_hole_temperature, 3))],
     (L10, 5): [("{:.2f} at r = 1 M", lambda: Look(scene(L10, 5, **{"observer.tau": tau_at(L10, 5, 1.0)})).one_plus_z()),
                ("{:.2f} at r = 0.1 M", lambda: Look(scene(L10, 5, **{"observer.tau": tau_at(L10, 5, 0.1)})).one_plus_z()),
-               ("and {:.1f} at", lambda: Look(scene(L10, 5, "end")).one_plus_z()),
                ("Below r = {} it is redshifted", lambda: "M/2" if abs(unshifted_radius(L10, 5) - 0.5) < 1e-6 else "?")],
 }
-
-
-# the scene settings a step's text names: its r, speed, field of view, temperatures
-SETTINGS = {
-    (L00, 1): [("at r = {:.0f} M", r_is(L00, 1))],
-    (L00, 3): [("down to r = {:.0f}", r_is(L00, 3))],
-    (L02, 1): [("at r = {:.0f} M", r_is(L02, 1)), ("latitude {:.1f}°", lambda: -scene(L02, 1).observer.latitude)],
-    (L02, 3): [("to a {:.0f}° field", lambda: scene(L02, 3).camera.fov)],
-    (L02, 4): [("to r = {:.0f} M", r_is(L02, 4))],
-    (L03, 1): [("at r = {:.0f} M", r_is(L03, 1)), ("({:.0f}°) view", lambda: scene(L03, 1).camera.fov)],
-    (L03, 2): [("At r = {:.0f} M light", r_is(L03, 2))],
-    (L03, 4): [("from r = {:.0f} M", lambda: lesson(L03).steps[3].animation.start),
-               ("to {:.2f} M", lambda: end_value(L03, 4))],
-    (L04, 1): [("uniform {:.0f} K glow", lambda: scene(L04, 1).sky.temperature), ("from r = {:.0f} M", r_is(L04, 1))],
-    (L04, 3): [("Zoom to a {:.0f}° field", lambda: scene(L04, 3).camera.fov)],
-    (L05, 1): [("From r = {:.0f} M", r_is(L05, 1)),
-               ("The {:.0f}th-magnitude star", lambda: float(load_star_catalogue().vmag[
-                   np.flatnonzero(load_star_catalogue().hip == 32548)[0]])),
-               ("Large Magellanic Cloud, {:.0f}° from", lambda: angle_between(hole_direction(scene(L05, 1)), LMC))],
-    (L05, 4): [("now {:.0f} arcminutes across", lambda: 60 * end_value(L05, 4))],
-    (L06, 1): [("at r = {:.0f} M", r_is(L06, 1))],
-    (L06, 3): [("At r = {:.0f} M", r_is(L06, 3))],
-    (L06, 4): [("at r = {:.0f} M sees", r_is(L06, 4))],
-    (L07, 1): [("{:.0f} M of proper time before periastron", lambda: -scene(L07, 1).observer.tau)],
-    (L07, 2): [("rₚ = {:.2f} M, close", lambda: scene(L07, 2).observer.r_periastron),
-               ("between r = {:.0f} M", lambda: radius(L07, 1))],
-    (L08, 1): [("at v∞ = {:.3f} c", lambda: scene(L08, 1).observer.v_infinity),
-               ("rₚ = {:.1f} M, they turn", lambda: scene(L08, 1).observer.r_periastron)],
-    (L08, 4): [("periastron {:.1f} M", lambda: scene(L08, 4).observer.r_periastron),
-               ("come in at {:.3f} c", lambda: scene(L08, 4).observer.v_infinity)],
-    (L09, 1): [("now at r = {:.0f} M", r_is(L09, 1))],
-    (L09, 2): [("At r = {:.1f} M", r_is(L09, 2))],
-    (L09, 4): [("from r = {:.0f} M:", r_is(L09, 4))],
-    (L10, 1): [("are at r = {:.0f} M", r_is(L10, 1))],
-    (L10, 2): [("at {} K, as measured", lambda: thousands(scene(L10, 2).spacetime.white_hole_temperature, 3))],
-    (L10, 3): [("at r = {:.0f} M", r_is(L10, 3))],
-    (L10, 5): [("from r = {:.0f} M", r_is(L10, 5))],
-}
 LMC = sky_unit_vector(80.894, -69.756)  # the Large Magellanic Cloud's centre, RA and Dec (J2000)
-for key, settings in SETTINGS.items():
-    CLAIMS.setdefault(key, []).extend((phrase, value) for phrase, value in settings if value is not None)
+
+
+def static_shift(name, number):
+    """1 + z of a static observer's light from far away, the same in every direction: √(1 − 2/r)."""
+    return math.sqrt(1.0 - 2.0 / radius(name, number))
+
+
+def flat_shift(name, number, sign, at="start"):
+    """Flat space, an observer moving at v: 1 + z = √((1 ∓ v)/(1 ± v)) ahead (sign −1) or behind (+1)."""
+    v = scene(name, number, at).observer.speed
+    return math.sqrt((1.0 + sign * v) / (1.0 - sign * v))
+
+
+def local_speed(name, number, at="start"):
+    """Closed forms of the speed relative to the static observer there: √(1 − (1 − 2/r)/E²) for an
+    orbit of energy E (E = 1 from rest at infinity, γ∞ for a hyperbolic one), 1/√(r − 2) on a
+    circular orbit, the setting in flat space."""
+    s = scene(name, number, at)
+    motion, r = s.observer.motion, radius(name, number, at)
+    if motion == "uniform":
+        return s.observer.speed
+    if motion == "circular":
+        return 1.0 / math.sqrt(r - 2.0)
+    energy = 1.0 if motion in ("free-fall", "parabolic") else 1.0 / math.sqrt(1.0 - s.observer.v_infinity ** 2)
+    return math.sqrt(1.0 - (1.0 - 2.0 / r) / energy ** 2)
+
+
+def width(look):
+    """The silhouette's width along the screen's horizontal line, for a view whose centre is off it."""
+    return float(np.subtract(*offside(look, 180.0)[::-1]))
+
+
+def image_magnitude(name, number, hip, order):
+    """A static observer's image of a star against the star seen from far away: −2.5 log₁₀(f (1 + z)⁻⁴),
+    1 + z = √(1 − 2/r) (the scene's intensity effect is on)."""
+    assert scene(name, number).effects.intensity
+    return -magnitude(Look(scene(name, number)).image(star(hip), order)[1]) + 10.0 * math.log10(static_shift(name, number))
+
+
+def edge_width_at(name, number, k, at_step=None):
+    """How far outside the silhouette's edge the ring φ∞ = kπ lies, from the step's observer (degrees)."""
+    look = Look(scene(name, at_step or number))
+    return look.ring(k * math.pi) - look.edge(90.0)
+
+
+# (lesson, step): {placeholder name (with @end where the text takes the animation's end): its value
+# computed here, in the placeholder's unit} for every placeholder the step's texts use; the text's
+# rounding of each must be that of this value (test_each_placeholder_is_the_physics_of_its_step)
+PLACED = {
+    (L00, 1): {"r": r_is(L00, 1), "silhouette": lambda: Look(scene(L00, 1)).edge()},
+    (L00, 2): {"ring": lambda: Look(scene(L00, 2)).ring(math.pi)},
+    (L00, 3): {"r": r_is(L00, 3), "one_plus_z.away": lambda: Look(scene(L00, 3)).one_plus_z(180.0),
+               "intensity.away": lambda: static_shift(L00, 3) ** -4},
+    (L01, 1): {"fov": lambda: scene(L01, 1).camera.fov},
+    (L01, 2): {"fov": lambda: scene(L01, 2).camera.fov, "speed": lambda: local_speed(L01, 2)},
+    (L01, 3): {"speed": lambda: local_speed(L01, 3)},
+    (L01, 4): {"fov": lambda: scene(L01, 4).camera.fov, "speed": lambda: local_speed(L01, 4)},
+    (L01, 5): {"speed": lambda: local_speed(L01, 5), "one_plus_z.ahead": lambda: flat_shift(L01, 5, -1)},
+    (L01, 6): {"speed": lambda: local_speed(L01, 6), "one_plus_z.behind": lambda: flat_shift(L01, 6, +1)},
+    (L01, 7): {"one_plus_z.ahead": lambda: flat_shift(L01, 7, -1), "one_plus_z.behind": lambda: flat_shift(L01, 7, +1),
+               "intensity.ahead": lambda: flat_shift(L01, 7, -1) ** -4},
+    (L01, 8): {"fov": lambda: scene(L01, 8).camera.fov, "speed@end": lambda: end_value(L01, 8)},
+    (L02, 1): {"r": r_is(L02, 1)},
+    (L02, 2): {"r": r_is(L02, 2), "silhouette": lambda: Look(scene(L02, 2)).edge(),
+               "silhouette.across": lambda: diameter(Look(scene(L02, 2))), "ring": lambda: Look(scene(L02, 2)).ring(math.pi)},
+    (L02, 3): {"fov": lambda: scene(L02, 3).camera.fov},
+    (L02, 4): {"r": r_is(L02, 4), "one_plus_z.away": lambda: static_shift(L02, 4),
+               "z.away": lambda: static_shift(L02, 4) - 1.0, "intensity.away": lambda: static_shift(L02, 4) ** -4},
+    (L03, 1): {"r": r_is(L03, 1), "fov": lambda: scene(L03, 1).camera.fov,
+               "silhouette": lambda: Look(scene(L03, 1)).edge(), "silhouette.across": lambda: diameter(Look(scene(L03, 1))),
+               "one_plus_z.away": lambda: static_shift(L03, 1), "z.away": lambda: static_shift(L03, 1) - 1.0,
+               "intensity.away": lambda: static_shift(L03, 1) ** -4},
+    (L03, 2): {"one_plus_z.away": lambda: static_shift(L03, 2), "z.away": lambda: static_shift(L03, 2) - 1.0,
+               "intensity.away": lambda: static_shift(L03, 2) ** -4},
+    (L03, 3): {"r": r_is(L03, 3), "silhouette": lambda: Look(scene(L03, 3)).edge(),
+               "one_plus_z.away": lambda: static_shift(L03, 3), "z.away": lambda: static_shift(L03, 3) - 1.0,
+               "intensity.away": lambda: static_shift(L03, 3) ** -4},
+    (L03, 4): {"r": lambda: lesson(L03).steps[3].animation.start, "r@end": lambda: end_value(L03, 4),
+               "edge.from_centre@end": lambda: Look(scene(L03, 4, "end")).edge(),
+               "one_plus_z.centre@end": lambda: math.sqrt(1.0 - 2.0 / end_value(L03, 4))},
+    (L04, 1): {"r": r_is(L04, 1)},
+    (L04, 2): {"ring": lambda: Look(scene(L04, 2)).ring(math.pi)},
+    (L04, 3): {"fov": lambda: scene(L04, 3).camera.fov,
+               "silhouette": lambda: Look(scene(L04, 3, **{"camera.pitch": 0.0})).edge(),
+               "ring.2.from_edge": lambda: ring_outside_edge(scene(L04, 3, **{"camera.pitch": 0.0}), 2)},
+    (L04, 4): {"r": r_is(L04, 4), "intensity.away": lambda: static_shift(L04, 4) ** -4,
+               **{f"image.Sirius.{k}": (lambda k=k: Look(scene(L04, 4)).image(star(32349), k)[0]) for k in (0, 1)},
+               **{f"image.Sirius.{k}.f": (lambda k=k: Look(scene(L04, 4)).image(star(32349), k)[1]) for k in (0, 1)},
+               **{f"image.Sirius.{k}.from_edge": (lambda k=k: outside_edge(Look(scene(L04, 4)), star(32349), k)) for k in (2, 3)},
+               **{f"image.Sirius.{k}.mag": (lambda k=k: image_magnitude(L04, 4, 32349, k)) for k in (2, 3)}},
+    (L05, 1): {"r": r_is(L05, 1), "ring": lambda: Look(scene(L05, 1)).ring(math.pi),
+               **{f"image.HIP 32548.{k}": (lambda k=k: Look(scene(L05, 1)).image(star(32548), k)[0]) for k in (0, 1)},
+               **{f"image.HIP 32548.{k}.f": (lambda k=k: Look(scene(L05, 1)).image(star(32548), k)[1]) for k in (0, 1)}},
+    (L05, 2): {"silhouette": lambda: Look(scene(L05, 1)).edge(), "ring.2.from_edge": lambda: edge_width_at(L05, 2, 2, 1)},
+    (L05, 3): {f"ring.{k}.from_edge": (lambda k=k: edge_width_at(L05, 3, k, 1)) for k in (2, 3, 4)},
+    (L05, 4): {"fov@end": lambda: end_value(L05, 4), **{f"ring.{k}.from_edge": (lambda k=k: edge_width_at(L05, 4, k, 1))
+                                                          for k in (3, 4, 5)}},
+    (L06, 1): {"r": r_is(L06, 1), "speed": lambda: local_speed(L06, 1)},
+    (L06, 2): {"r": r_is(L06, 2), "one_plus_z.ahead": lambda: Look(scene(L06, 2)).one_plus_z()},
+    (L06, 3): {"one_plus_z.ahead": lambda: math.sqrt(2 / 3) * math.sqrt(1 / 3), "z.ahead": lambda: math.sqrt(2 / 9) - 1,
+               "intensity.ahead": lambda: Look(scene(L06, 3)).one_plus_z() ** -4,
+               "one_plus_z.behind": lambda: math.sqrt(2.0), "z.behind": lambda: math.sqrt(2.0) - 1},
+    (L06, 4): {"silhouette.across": lambda: diameter(Look(scene(L06, 4))), "edge.from_centre": lambda: Look(scene(L06, 4)).edge(180.0)},
+    (L06, 5): {"period": lambda: 2 * math.pi * radius(L06, 5) * math.sqrt(radius(L06, 5) - 3),
+               "period.far": lambda: 2 * math.pi * radius(L06, 5) ** 1.5},
+    (L07, 1): {"r": r_is(L07, 1), "speed": lambda: local_speed(L07, 1), "silhouette.across": lambda: width(Look(scene(L07, 1)))},
+    (L07, 2): {"r": r_is(L07, 2), "periastron": lambda: scene(L07, 2).observer.r_periastron},
+    (L07, 3): {"speed": lambda: local_speed(L07, 3), "silhouette.across": lambda: width(Look(scene(L07, 3))),
+               "edge.from_centre": lambda: offside(Look(scene(L07, 3)), 180.0)[0],
+               "one_plus_z.ahead": lambda: Look(scene(L07, 3)).one_plus_z()},
+    (L07, 4): {"edge.from_centre": lambda: Look(scene(L07, 4)).edge(180.0)},
+    (L07, 5): {"r": lambda: scene(L07, 5).trajectory().state(start_tau(L07, 5)).r,
+               "r@end": lambda: scene(L07, 5).trajectory().state(end_tau(L07, 5)).r},
+    (L08, 1): {"r": r_is(L08, 1), "periastron": lambda: scene(L08, 1).observer.r_periastron,
+               "v_infinity": lambda: scene(L08, 1).observer.v_infinity, "silhouette.across": lambda: width(Look(scene(L08, 1)))},
+    (L08, 2): {"r": lambda: scene(L08, 2).trajectory().state(start_tau(L08, 2)).r},
+    (L08, 3): {"r": r_is(L08, 3), "speed": lambda: local_speed(L08, 3), "silhouette.across": lambda: width(Look(scene(L08, 3))),
+               "edge.from_centre": lambda: offside(Look(scene(L08, 3)), 180.0)[0],
+               "one_plus_z.ahead": lambda: Look(scene(L08, 3)).one_plus_z()},
+    (L08, 4): {"r": r_is(L08, 4), "periastron": lambda: scene(L08, 4).observer.r_periastron,
+               "v_infinity": lambda: scene(L08, 4).observer.v_infinity, "silhouette.across": lambda: width(Look(scene(L08, 4))),
+               "one_plus_z.ahead": lambda: Look(scene(L08, 4)).one_plus_z()},
+    (L08, 5): {"r": lambda: scene(L08, 5).trajectory().state(start_tau(L08, 5)).r},
+    (L08, 6): {"r": r_is(L08, 6), "fov": lambda: scene(L08, 6).camera.fov, "speed": lambda: local_speed(L08, 6),
+               "silhouette.across": lambda: width(Look(scene(L08, 6))), "one_plus_z.ahead": lambda: Look(scene(L08, 6)).one_plus_z()},
+    (L09, 1): {"r": r_is(L09, 1), "speed": lambda: local_speed(L09, 1), "silhouette.across": lambda: diameter(Look(scene(L09, 1)))},
+    (L09, 2): {"r": r_is(L09, 2), "speed": lambda: local_speed(L09, 2), "silhouette.across": lambda: diameter(Look(scene(L09, 2)))},
+    (L09, 3): {"silhouette.across": lambda: diameter(Look(scene(L09, 3)))},
+    (L09, 4): {"r": r_is(L09, 4), "tau@end": lambda: scene(L09, 4).trajectory().tau_max},
+    (L09, 5): {"edge.from_centre": lambda: nearest_edge(Look(scene(L09, 5))),
+               "silhouette.across": lambda: 2 * (90.0 - nearest_edge(Look(scene(L09, 5)))),
+               "one_plus_z.behind": lambda: 1 + math.sqrt(2 / radius(L09, 5))},
+    (L10, 1): {"r": r_is(L10, 1), "silhouette.across": lambda: diameter(Look(scene(L10, 1)))},
+    (L10, 3): {"r": r_is(L10, 3), "silhouette.across": lambda: diameter(Look(scene(L10, 3)))},
+    (L10, 4): {"one_plus_z.centre": lambda: math.sqrt(2.0) - 1.0, "silhouette": lambda: Look(scene(L10, 4)).transitions()[1]},
+    (L10, 5): {"r": r_is(L10, 5), "one_plus_z.centre@end": lambda: Look(scene(L10, 5, "end")).one_plus_z()},
+}
 
 
 def unshifted_radius(name, number):
@@ -517,19 +521,79 @@ def test_each_quoted_number_is_the_physics_of_its_step(key, phrase, value):
     assert expected in text(*key), f"{key[0]} step {key[1]} should say {expected!r}"
 
 
+PLACEHOLDER_SPAN = re.compile(r"\{\{|\}\}|\{[^{}]*\}")
+SPEC = re.compile(r"^(?P<name>[^{}:@]+?)(?P<end>@end)?(?::(?P<decimals>\d)(?P<unit>[°′″])?)?$")
+
+
+def written_texts(step):
+    """Every text of a step as written (placeholders unresolved): title, caption, narration, teacher
+    note, each question's prompt, choices, answer and explanations, each task's prompt, hint and
+    explanation."""
+    written = step.template
+    yield from (written.title, written.caption, written.text, written.teacher)
+    for question in written.questions:
+        yield from (question.prompt, *question.choices, *question.explain)
+        if question.answer_placeholder:
+            yield "{" + question.answer_placeholder + "}"
+    for task in written.tasks:
+        yield from (task.prompt, task.hint, task.explain)
+
+
+def specs_used(key):
+    """The placeholders ("ring:2", "r@end" …) a step's texts use, each once."""
+    step = lesson(key[0]).steps[key[1] - 1]
+    found = [match.group()[1:-1] for text_ in written_texts(step) if text_
+             for match in PLACEHOLDER_SPAN.finditer(text_) if match.group() not in ("{{", "}}")]
+    return list(dict.fromkeys(found))
+
+
+PLACED_CASES = [((name, number), spec) for name in UNIVERSITY for number in range(1, len(lesson(name).steps) + 1)
+                for spec in specs_used((name, number))]
+
+
+@pytest.mark.parametrize("key, spec", PLACED_CASES, ids=[f"{k[0][:2]}-{k[1]}-{s}" for k, s in PLACED_CASES])
+def test_each_placeholder_is_the_physics_of_its_step(key, spec):
+    """Each placeholder a shipped lesson uses, resolved for its step's scene, is the number computed
+    here (exact rays, trajectories, closed forms) rounded as the placeholder says: a placeholder
+    whose value leaves its stated rounding fails here. A numeric answer written as a placeholder is
+    that rounded number."""
+    from relviz.teaching.placeholders import PLACEHOLDERS, number_text, resolve, with_unit, _lookup
+
+    parts = SPEC.match(spec)
+    name = parts.group("name") + (parts.group("end") or "")
+    assert name in PLACED.get(key, {}), f"{key[0]} step {key[1]} uses {{{spec}}}: PLACED needs its computation"
+    placeholder, _ = _lookup(parts.group("name"))
+    decimals = placeholder.decimals if parts.group("decimals") is None else int(parts.group("decimals"))
+    trim = placeholder.trim and parts.group("decimals") is None
+    unit = parts.group("unit") or placeholder.unit
+    scale = {"′": 60.0, "″": 3600.0}.get(parts.group("unit"), 1.0)
+    expected = PLACED[key][name]() * scale
+    step = lesson(key[0]).steps[key[1] - 1]
+    end = step.scene_at(step.animation.seconds) if step.animation else None
+    assert resolve("{" + spec + "}", step.scene_at(0.0), end=end) == with_unit(number_text(expected, decimals, trim=trim), unit)
+    for question in step.questions:
+        if question.answer_placeholder == spec:
+            assert question.answer == round(expected, decimals)
+    assert placeholder in PLACEHOLDERS.values()
+
+
 NUMBER = re.compile(r"\d+(?:[ ]\d{3})*(?:\.\d+)?")
 REFERENCE = re.compile(r"(?:paper )?(?:Figs?|eqs?)\. \d+(?:[–-]\d+)?|HIP \d+")  # the paper's figures, equations; star names
 # formulas and definitions: numbers that are no measurement of a step's scene
 GIVEN = ("1 + z", "3√3", "√(1 − 2/r)", "(cos α + v)/(1 + v cos α)", "r → 2", "r → 0", "10⁻³", "√(2/r) − 1",
          "1 + √(2/r)", "photon sphere at r = 3 M", "at r = 2 M the silhouette", "c/√2",
          "√(4 − rₚ)/(rₚ − 2)", "energy E = 1", "an orbit with E = 1",
-         "a Newtonian parabola turns less than 180°", "4 million solar masses")
+         "a Newtonian parabola turns less than 180°", "4 million solar masses",
+         "√((1 − v)/(1 + v))", "√((1 + v)/(1 − v))", "1/√(r − 2)", "√(2/3) · √(1/3)", "1 + z = √2", "2π r √(r − 3)",
+         "2π r^(3/2)", "√(2/r)", "√(2/rₚ)", "√2 − 1")
 
 
 def uncovered_numbers(key, phrases):
-    """The numbers in a step's text outside every phrase given (claims and givens)."""
+    """The numbers in a step's text outside every phrase given (claims and givens) and its placeholders."""
     narration = REFERENCE.sub("", text(*key))
     covered = np.zeros(len(narration), dtype=bool)
+    for match in PLACEHOLDER_SPAN.finditer(narration):
+        covered[match.start(): match.end()] = True
     for phrase in phrases:
         for match in re.finditer(re.escape(phrase), narration):
             covered[match.start(): match.end()] = True
