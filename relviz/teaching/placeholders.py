@@ -27,7 +27,7 @@ from scipy.optimize import brentq, minimize_scalar
 from relviz.physics.images import angle_from_radial, image_azimuth, in_radial_plane, seen_velocity, to_observer
 from relviz.physics.optics import E_R, tangential_unit, trace
 from relviz.physics.orbits import CircularOrbit
-from relviz.physics.rays import SKY, critical_look_angles, sky_azimuth
+from relviz.physics.rays import critical_look_angles, sky_azimuth
 from relviz.scene import Scene
 from relviz.view import View
 

@@ -79,7 +79,7 @@ class Look:
         found = []
         for i in np.flatnonzero(origins[1:] != origins[:-1]):
             before = origins[i]
-            found.append(brentq(lambda a: float(self.at(a, toward_deg)[0] != before) - 0.5,
+            found.append(brentq(lambda a, before=before: float(self.at(a, toward_deg)[0] != before) - 0.5,
                                 SCAN[i], SCAN[i + 1], xtol=1e-11))
         return found
 
@@ -246,7 +246,8 @@ def r_is(name, number):
     return lambda: radius(name, number)
 
 
-UNIVERSITY = sorted(name for name in lesson_names() if load_lesson(name).level == "university")  # school: test_school_lessons.py
+# the school lessons: test_school_lessons.py
+UNIVERSITY = sorted(name for name in lesson_names() if load_lesson(name).level == "university")
 L00, L01, L02, L03, L04, L05, L06, L07, L08, L09, L10 = UNIVERSITY
 
 # (lesson, step): [(phrase with one {} or {spec}, value computed for that step's scene)]: the numbers
@@ -261,17 +262,22 @@ CLAIMS = {
     (L01, 4): [("{:.0f}° apart at rest", lambda: angle_between([0, 0, 1], [0, 0, -1])),
                ("view holds {:.1f}° of sky", lambda: 2 * sky_angle_from_motion(Look(scene(L01, 4)), 45.0)),
                ("now only {:.1f}° apart", lambda: 2 * seen_angle_from_motion(Look(scene(L01, 4)), 90.0))],
-    (L01, 5): [("squares look like {} K", lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
-               ("a {} K black body", lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
+    (L01, 5): [("squares look like {} K",
+                lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
+               ("a {} K black body",
+                lambda: thousands(scene(L01, 5).sky.temperature / Look(scene(L01, 5)).one_plus_z(), 3)),
                ("the {:.0f} K caps", lambda: STYLE.cap_temperature),
                ("the {:.0f} K squares", lambda: scene(L01, 5).sky.temperature),
                ("shifted near {} K", lambda: thousands(
-                   STYLE.cap_temperature / Look(scene(L01, 5)).one_plus_z(seen_angle_from_motion(Look(scene(L01, 5)), 90.0), 90.0), 2)),
+                   STYLE.cap_temperature
+                   / Look(scene(L01, 5)).one_plus_z(seen_angle_from_motion(Look(scene(L01, 5)), 90.0), 90.0), 2)),
                ("more than {:.1f}° from the motion is", lambda: brentq(
                    lambda a: Look(scene(L01, 5)).one_plus_z(a) - 1.0, 1.0, 179.0, xtol=1e-10)),
                ("at 90°, 1 + z = γ = {:.2f}", lambda: Look(scene(L01, 5)).one_plus_z(90.0))],
-    (L01, 6): [("look like {} K black bodies", lambda: thousands(scene(L01, 6).sky.temperature / Look(scene(L01, 6)).one_plus_z(), 3))],
-    (L01, 7): [("behind {:.0f} times dimmer", lambda: Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z() ** 4),
+    (L01, 6): [("look like {} K black bodies",
+                lambda: thousands(scene(L01, 6).sky.temperature / Look(scene(L01, 6)).one_plus_z(), 3))],
+    (L01, 7): [("behind {:.0f} times dimmer",
+                lambda: Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z() ** 4),
                ("a ratio of {} between", lambda: thousands(
                    (Look(scene(L01, 7, **{"camera.look": "backward"})).one_plus_z()
                     / Look(scene(L01, 7)).one_plus_z()) ** 4, 2))],
@@ -284,21 +290,24 @@ CLAIMS = {
                ("each about {:.0f} times thinner", lambda: (ring_outside_edge(scene(L02, 3), 3)
                                                               / ring_outside_edge(scene(L02, 3), 4)))],
     (L02, 4): [("The sky is {:.1f} % bluer", lambda: 100 * (1 - Look(scene(L02, 4)).one_plus_z(180.0)))],
-    (L03, 2): [("At r = {:.0f} M light", r_is(L03, 2)), ("its edge is {:.0f}° from the hole", lambda: Look(scene(L03, 2)).edge())],
+    (L03, 2): [("At r = {:.0f} M light", r_is(L03, 2)),
+               ("its edge is {:.0f}° from the hole", lambda: Look(scene(L03, 2)).edge())],
     (L03, 3): [("in a disc {:.1f}° in radius", lambda: 180.0 - Look(scene(L03, 3)).edge())],
     (L03, 4): [("about {} times the intensity", lambda: thousands(Look(scene(L03, 4, "end")).one_plus_z() ** -4, 2))],
     (L04, 1): [("uniform {:.0f} K glow", lambda: scene(L04, 1).sky.temperature)],
     (L04, 2): [("de-amplified (f = {:.2f})", lambda: Look(scene(L04, 2)).at(180.0)[2]),
                ("{:.2f} at 18°", lambda: Look(scene(L04, 2)).at(18.0, 90.0)[2]),
                ("{:.2g} at 10°", lambda: Look(scene(L04, 2)).at(10.0, 90.0)[2])],
-    (L04, 4): [("Sirius lies {:.0f}° from the line of sight", lambda: angle_between(hole_direction(scene(L04, 4)), star(32349))),
+    (L04, 4): [("Sirius lies {:.0f}° from the line of sight",
+                lambda: angle_between(hole_direction(scene(L04, 4)), star(32349))),
                ("{{image.Sirius.0}} {} the centre", lambda: screen_side(Look(scene(L04, 4)), star(32349), 0)),
                ("{{image.Sirius.1}} {} it", lambda: screen_side(Look(scene(L04, 4)), star(32349), 1)),
                ("amplified about {:.0f} times", lambda: math.sqrt(Look(scene(L04, 4)).image(star(32349), 0)[1]
                                                                   * Look(scene(L04, 4)).image(star(32349), 1)[1])),
                ("next to the {} ring", lambda: "third" if abs(outside_edge(Look(scene(L04, 4)), star(32349), 2)
                                                               - ring_outside_edge(scene(L04, 4), 3)) < 1e-3 else "?")],
-    (L05, 1): [("lies only {:.1f}° from the line of sight", lambda: angle_between(hole_direction(scene(L05, 1)), star(32548))),
+    (L05, 1): [("lies only {:.1f}° from the line of sight",
+                lambda: angle_between(hole_direction(scene(L05, 1)), star(32548))),
                ("({:.1f} magnitudes each)", lambda: magnitude(Look(scene(L05, 1)).image(star(32548), 0)[1])),
                ("({:.1f} magnitudes each)", lambda: magnitude(Look(scene(L05, 1)).image(star(32548), 1)[1])),
                ("The {:.0f}th-magnitude star", lambda: float(load_star_catalogue().vmag[
@@ -308,7 +317,8 @@ CLAIMS = {
     (L05, 4): [("now {:.0f} arcminutes across", lambda: 60 * end_value(L05, 4))],
     (L06, 2): [("√(1 − 2/r) = {:.3f} times", lambda: float(Look(scene(L06, 2)).rays([0.0]).one_plus_z_grav[0])),
                ("√((1 − v)/(1 + v)) = {:.3f}", lambda: float(Look(scene(L06, 2)).rays([0.0]).one_plus_z_kin[0]))],
-    (L06, 3): [("you move at {} the speed of light", lambda: "half" if abs(speed(scene(L06, 3)) - 0.5) < 1e-12 else "?"),
+    (L06, 3): [("you move at {} the speed of light",
+                lambda: "half" if abs(speed(scene(L06, 3)) - 0.5) < 1e-12 else "?"),
                ("At r = {:.0f} M", r_is(L06, 3))],
     (L06, 4): [("a silhouette {:.0f}° across, centred", lambda: diameter(Look(static(L06, 4)))),
                ("at r = {:.0f} M sees", r_is(L06, 4)),
@@ -325,7 +335,8 @@ CLAIMS = {
                ("1 + z = {:.2f} at the left edge", lambda: Look(scene(L07, 4)).one_plus_z(45.0, 180.0))],
     (L07, 5): [("{:.0f} M of proper time", lambda: end_tau(L07, 5) - start_tau(L07, 5)),
                ("turns ({:.0f}°)", lambda: swept_deg(scene(L07, 5), start_tau(L07, 5), end_tau(L07, 5))),
-               ("{} full turns", lambda: NUMBER_WORDS[swept_deg(scene(L07, 5), start_tau(L07, 5), end_tau(L07, 5)) // 360])],
+               ("{} full turns",
+                lambda: NUMBER_WORDS[swept_deg(scene(L07, 5), start_tau(L07, 5), end_tau(L07, 5)) // 360])],
     (L08, 1): [("√2/3 = {:.4f} c", lambda: hyperbolic_threshold_speed(3.5)),
                ("against {:.1f}° for a static", lambda: diameter(Look(static(L08, 1, **{"camera.look": "hole"}))))],
     (L08, 2): [("{:.0f} M of proper time from", lambda: -start_tau(L08, 2)),
@@ -336,10 +347,12 @@ CLAIMS = {
                ("turning through {:.0f}°", lambda: swept_deg(scene(L08, 5), start_tau(L08, 5), 0.0))],
     (L08, 6): [("far {} than this {{fov}} view", lambda: "wider"
                 if np.subtract(*offside(Look(scene(L08, 6)), 180.0)[::-1]) > scene(L08, 6).camera.fov else "?"),
-               ("{} a degree left of straight ahead", lambda: "half" if abs(offside(Look(scene(L08, 6)), 180.0)[0] - 0.5) < 0.25 else "?"),
+               ("{} a degree left of straight ahead",
+                lambda: "half" if abs(offside(Look(scene(L08, 6)), 180.0)[0] - 0.5) < 0.25 else "?"),
                ("is seen only {:.0f}° from straight ahead", lambda: seen_away_from_hole(Look(scene(L08, 6)))),
                ("and {} times brighter", lambda: thousands(Look(scene(L08, 6)).one_plus_z() ** -4, 2))],
-    (L09, 1): [("smaller than the {:.1f}° a static", lambda: diameter(Look(static(L09, 1, **{"camera.look": "hole"}))))],
+    (L09, 1): [("smaller than the {:.1f}° a static",
+                lambda: diameter(Look(static(L09, 1, **{"camera.look": "hole"}))))],
     (L09, 2): [("a disc {:.0f}° in radius", lambda: Look(static(L09, 2, **{"camera.look": "away"})).edge())],
     (L09, 3): [("2 arccos(23/31) = {:.1f}°", lambda: diameter(Look(scene(L09, 3, **{"observer.r": 2.0})))),
                ("exactly {:.0f} as you cross", lambda: Look(scene(L09, 3, **{"observer.r": 2.0})).one_plus_z(180.0))],
@@ -352,7 +365,8 @@ CLAIMS = {
     (L10, 4): [("in a disc {:.1f}° in radius", lambda: Look(scene(L10, 4)).transitions()[0]),
                ("as a {} K black body", lambda: thousands(scene(L10, 4).spacetime.white_hole_temperature, 3))],
     (L10, 5): [("{:.2f} at r = 1 M", lambda: Look(scene(L10, 5, **{"observer.tau": tau_at(L10, 5, 1.0)})).one_plus_z()),
-               ("{:.2f} at r = 0.1 M", lambda: Look(scene(L10, 5, **{"observer.tau": tau_at(L10, 5, 0.1)})).one_plus_z()),
+               ("{:.2f} at r = 0.1 M",
+                lambda: Look(scene(L10, 5, **{"observer.tau": tau_at(L10, 5, 0.1)})).one_plus_z()),
                ("Below r = {} it is redshifted", lambda: "M/2" if abs(unshifted_radius(L10, 5) - 0.5) < 1e-6 else "?")],
 }
 LMC = sky_unit_vector(80.894, -69.756)  # the Large Magellanic Cloud's centre, RA and Dec (J2000)
@@ -392,7 +406,8 @@ def image_magnitude(name, number, hip, order):
     """A static observer's image of a star against the star seen from far away: −2.5 log₁₀(f (1 + z)⁻⁴),
     1 + z = √(1 − 2/r) (the scene's intensity effect is on)."""
     assert scene(name, number).effects.intensity
-    return -magnitude(Look(scene(name, number)).image(star(hip), order)[1]) + 10.0 * math.log10(static_shift(name, number))
+    f = Look(scene(name, number)).image(star(hip), order)[1]
+    return -magnitude(f) + 10.0 * math.log10(static_shift(name, number))
 
 
 def edge_width_at(name, number, k, at_step=None):
@@ -420,12 +435,14 @@ PLACED = {
     (L01, 8): {"fov": lambda: scene(L01, 8).camera.fov, "speed@end": lambda: end_value(L01, 8)},
     (L02, 1): {"r": r_is(L02, 1)},
     (L02, 2): {"r": r_is(L02, 2), "silhouette": lambda: Look(scene(L02, 2)).edge(),
-               "silhouette.across": lambda: diameter(Look(scene(L02, 2))), "ring": lambda: Look(scene(L02, 2)).ring(math.pi)},
+               "silhouette.across": lambda: diameter(Look(scene(L02, 2))),
+               "ring": lambda: Look(scene(L02, 2)).ring(math.pi)},
     (L02, 3): {"fov": lambda: scene(L02, 3).camera.fov},
     (L02, 4): {"r": r_is(L02, 4), "one_plus_z.away": lambda: static_shift(L02, 4),
                "z.away": lambda: static_shift(L02, 4) - 1.0, "intensity.away": lambda: static_shift(L02, 4) ** -4},
     (L03, 1): {"r": r_is(L03, 1), "fov": lambda: scene(L03, 1).camera.fov,
-               "silhouette": lambda: Look(scene(L03, 1)).edge(), "silhouette.across": lambda: diameter(Look(scene(L03, 1))),
+               "silhouette": lambda: Look(scene(L03, 1)).edge(),
+               "silhouette.across": lambda: diameter(Look(scene(L03, 1))),
                "one_plus_z.away": lambda: static_shift(L03, 1), "z.away": lambda: static_shift(L03, 1) - 1.0,
                "intensity.away": lambda: static_shift(L03, 1) ** -4},
     (L03, 2): {"one_plus_z.away": lambda: static_shift(L03, 2), "z.away": lambda: static_shift(L03, 2) - 1.0,
@@ -444,12 +461,15 @@ PLACED = {
     (L04, 4): {"r": r_is(L04, 4), "intensity.away": lambda: static_shift(L04, 4) ** -4,
                **{f"image.Sirius.{k}": (lambda k=k: Look(scene(L04, 4)).image(star(32349), k)[0]) for k in (0, 1)},
                **{f"image.Sirius.{k}.f": (lambda k=k: Look(scene(L04, 4)).image(star(32349), k)[1]) for k in (0, 1)},
-               **{f"image.Sirius.{k}.from_edge": (lambda k=k: outside_edge(Look(scene(L04, 4)), star(32349), k)) for k in (2, 3)},
+               **{f"image.Sirius.{k}.from_edge": (lambda k=k: outside_edge(Look(scene(L04, 4)), star(32349), k))
+                  for k in (2, 3)},
                **{f"image.Sirius.{k}.mag": (lambda k=k: image_magnitude(L04, 4, 32349, k)) for k in (2, 3)}},
     (L05, 1): {"r": r_is(L05, 1), "ring": lambda: Look(scene(L05, 1)).ring(math.pi),
                **{f"image.HIP 32548.{k}": (lambda k=k: Look(scene(L05, 1)).image(star(32548), k)[0]) for k in (0, 1)},
-               **{f"image.HIP 32548.{k}.f": (lambda k=k: Look(scene(L05, 1)).image(star(32548), k)[1]) for k in (0, 1)}},
-    (L05, 2): {"silhouette": lambda: Look(scene(L05, 1)).edge(), "ring.2.from_edge": lambda: edge_width_at(L05, 2, 2, 1)},
+               **{f"image.HIP 32548.{k}.f": (lambda k=k: Look(scene(L05, 1)).image(star(32548), k)[1])
+                  for k in (0, 1)}},
+    (L05, 2): {"silhouette": lambda: Look(scene(L05, 1)).edge(),
+               "ring.2.from_edge": lambda: edge_width_at(L05, 2, 2, 1)},
     (L05, 3): {f"ring.{k}.from_edge": (lambda k=k: edge_width_at(L05, 3, k, 1)) for k in (2, 3, 4)},
     (L05, 4): {"fov@end": lambda: end_value(L05, 4), **{f"ring.{k}.from_edge": (lambda k=k: edge_width_at(L05, 4, k, 1))
                                                           for k in (3, 4, 5)}},
@@ -458,10 +478,12 @@ PLACED = {
     (L06, 3): {"one_plus_z.ahead": lambda: math.sqrt(2 / 3) * math.sqrt(1 / 3), "z.ahead": lambda: math.sqrt(2 / 9) - 1,
                "intensity.ahead": lambda: Look(scene(L06, 3)).one_plus_z() ** -4,
                "one_plus_z.behind": lambda: math.sqrt(2.0), "z.behind": lambda: math.sqrt(2.0) - 1},
-    (L06, 4): {"silhouette.across": lambda: diameter(Look(scene(L06, 4))), "edge.from_centre": lambda: Look(scene(L06, 4)).edge(180.0)},
+    (L06, 4): {"silhouette.across": lambda: diameter(Look(scene(L06, 4))),
+               "edge.from_centre": lambda: Look(scene(L06, 4)).edge(180.0)},
     (L06, 5): {"period": lambda: 2 * math.pi * radius(L06, 5) * math.sqrt(radius(L06, 5) - 3),
                "period.far": lambda: 2 * math.pi * radius(L06, 5) ** 1.5},
-    (L07, 1): {"r": r_is(L07, 1), "speed": lambda: local_speed(L07, 1), "silhouette.across": lambda: width(Look(scene(L07, 1)))},
+    (L07, 1): {"r": r_is(L07, 1), "speed": lambda: local_speed(L07, 1),
+               "silhouette.across": lambda: width(Look(scene(L07, 1)))},
     (L07, 2): {"r": r_is(L07, 2), "periastron": lambda: scene(L07, 2).observer.r_periastron},
     (L07, 3): {"speed": lambda: local_speed(L07, 3), "silhouette.across": lambda: width(Look(scene(L07, 3))),
                "edge.from_centre": lambda: offside(Look(scene(L07, 3)), 180.0)[0],
@@ -470,19 +492,25 @@ PLACED = {
     (L07, 5): {"r": lambda: scene(L07, 5).trajectory().state(start_tau(L07, 5)).r,
                "r@end": lambda: scene(L07, 5).trajectory().state(end_tau(L07, 5)).r},
     (L08, 1): {"r": r_is(L08, 1), "periastron": lambda: scene(L08, 1).observer.r_periastron,
-               "v_infinity": lambda: scene(L08, 1).observer.v_infinity, "silhouette.across": lambda: width(Look(scene(L08, 1)))},
+               "v_infinity": lambda: scene(L08, 1).observer.v_infinity,
+               "silhouette.across": lambda: width(Look(scene(L08, 1)))},
     (L08, 2): {"r": lambda: scene(L08, 2).trajectory().state(start_tau(L08, 2)).r},
-    (L08, 3): {"r": r_is(L08, 3), "speed": lambda: local_speed(L08, 3), "silhouette.across": lambda: width(Look(scene(L08, 3))),
+    (L08, 3): {"r": r_is(L08, 3), "speed": lambda: local_speed(L08, 3),
+               "silhouette.across": lambda: width(Look(scene(L08, 3))),
                "edge.from_centre": lambda: offside(Look(scene(L08, 3)), 180.0)[0],
                "one_plus_z.ahead": lambda: Look(scene(L08, 3)).one_plus_z()},
     (L08, 4): {"r": r_is(L08, 4), "periastron": lambda: scene(L08, 4).observer.r_periastron,
-               "v_infinity": lambda: scene(L08, 4).observer.v_infinity, "silhouette.across": lambda: width(Look(scene(L08, 4))),
+               "v_infinity": lambda: scene(L08, 4).observer.v_infinity,
+               "silhouette.across": lambda: width(Look(scene(L08, 4))),
                "one_plus_z.ahead": lambda: Look(scene(L08, 4)).one_plus_z()},
     (L08, 5): {"r": lambda: scene(L08, 5).trajectory().state(start_tau(L08, 5)).r},
     (L08, 6): {"r": r_is(L08, 6), "fov": lambda: scene(L08, 6).camera.fov, "speed": lambda: local_speed(L08, 6),
-               "silhouette.across": lambda: width(Look(scene(L08, 6))), "one_plus_z.ahead": lambda: Look(scene(L08, 6)).one_plus_z()},
-    (L09, 1): {"r": r_is(L09, 1), "speed": lambda: local_speed(L09, 1), "silhouette.across": lambda: diameter(Look(scene(L09, 1)))},
-    (L09, 2): {"r": r_is(L09, 2), "speed": lambda: local_speed(L09, 2), "silhouette.across": lambda: diameter(Look(scene(L09, 2)))},
+               "silhouette.across": lambda: width(Look(scene(L08, 6))),
+               "one_plus_z.ahead": lambda: Look(scene(L08, 6)).one_plus_z()},
+    (L09, 1): {"r": r_is(L09, 1), "speed": lambda: local_speed(L09, 1),
+               "silhouette.across": lambda: diameter(Look(scene(L09, 1)))},
+    (L09, 2): {"r": r_is(L09, 2), "speed": lambda: local_speed(L09, 2),
+               "silhouette.across": lambda: diameter(Look(scene(L09, 2)))},
     (L09, 3): {"silhouette.across": lambda: diameter(Look(scene(L09, 3)))},
     (L09, 4): {"r": r_is(L09, 4), "tau@end": lambda: scene(L09, 4).trajectory().tau_max},
     (L09, 5): {"edge.from_centre": lambda: nearest_edge(Look(scene(L09, 5))),
@@ -490,7 +518,8 @@ PLACED = {
                "one_plus_z.behind": lambda: 1 + math.sqrt(2 / radius(L09, 5))},
     (L10, 1): {"r": r_is(L10, 1), "silhouette.across": lambda: diameter(Look(scene(L10, 1)))},
     (L10, 3): {"r": r_is(L10, 3), "silhouette.across": lambda: diameter(Look(scene(L10, 3)))},
-    (L10, 4): {"one_plus_z.centre": lambda: math.sqrt(2.0) - 1.0, "silhouette": lambda: Look(scene(L10, 4)).transitions()[1]},
+    (L10, 4): {"one_plus_z.centre": lambda: math.sqrt(2.0) - 1.0,
+               "silhouette": lambda: Look(scene(L10, 4)).transitions()[1]},
     (L10, 5): {"r": r_is(L10, 5), "one_plus_z.centre@end": lambda: Look(scene(L10, 5, "end")).one_plus_z()},
 }
 
@@ -515,7 +544,8 @@ def quoted(phrase, value):
     return phrase.format(Number(value) if isinstance(value, (float, int, np.floating)) else value)
 
 
-@pytest.mark.parametrize("key, phrase, value", CLAIM_CASES, ids=[f"{k[0][:2]}-{k[1]}-{p[:24]}" for k, p, _ in CLAIM_CASES])
+@pytest.mark.parametrize("key, phrase, value", CLAIM_CASES,
+                         ids=[f"{k[0][:2]}-{k[1]}-{p[:24]}" for k, p, _ in CLAIM_CASES])
 def test_each_quoted_number_is_the_physics_of_its_step(key, phrase, value):
     expected = quoted(phrase, value())
     assert expected in text(*key), f"{key[0]} step {key[1]} should say {expected!r}"
@@ -570,7 +600,8 @@ def test_each_placeholder_is_the_physics_of_its_step(key, spec):
     expected = PLACED[key][name]() * scale
     step = lesson(key[0]).steps[key[1] - 1]
     end = step.scene_at(step.animation.seconds) if step.animation else None
-    assert resolve("{" + spec + "}", step.scene_at(0.0), end=end) == with_unit(number_text(expected, decimals, trim=trim), unit)
+    written = with_unit(number_text(expected, decimals, trim=trim), unit)
+    assert resolve("{" + spec + "}", step.scene_at(0.0), end=end) == written
     for question in step.questions:
         if question.answer_placeholder == spec:
             assert question.answer == round(expected, decimals)
@@ -578,7 +609,8 @@ def test_each_placeholder_is_the_physics_of_its_step(key, spec):
 
 
 NUMBER = re.compile(r"\d+(?:[ ]\d{3})*(?:\.\d+)?")
-REFERENCE = re.compile(r"(?:paper )?(?:Figs?|eqs?)\. \d+(?:[–-]\d+)?|HIP \d+")  # the paper's figures, equations; star names
+# the paper's figures and equations; star names
+REFERENCE = re.compile(r"(?:paper )?(?:Figs?|eqs?)\. \d+(?:[–-]\d+)?|HIP \d+")
 # formulas and definitions: numbers that are no measurement of a step's scene
 GIVEN = ("1 + z", "3√3", "√(1 − 2/r)", "(cos α + v)/(1 + v cos α)", "r → 2", "r → 0", "10⁻³", "√(2/r) − 1",
          "1 + √(2/r)", "photon sphere at r = 3 M", "at r = 2 M the silhouette", "c/√2",
