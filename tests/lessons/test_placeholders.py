@@ -4,7 +4,6 @@ changes carrying every number with it into its narration, its question's answer 
 
 from __future__ import annotations
 
-import json
 import math
 
 import mpmath
@@ -40,18 +39,37 @@ def swept(b, r):
     b, u_obs = mpmath.mpf(b), 1 / mpmath.mpf(r)
     # the smaller positive root of G: G(0) = 1/b² > 0 > G(1/3) = 1/b² − 1/27 for b > 3√3
     u_p = mpmath.findroot(lambda u: 2 * u**3 - u**2 + 1 / b**2, (0, mpmath.mpf(1) / 3), solver="illinois")
-    integrand = lambda s: 2 / mpmath.sqrt(-(2 * (u_p - s * s) ** 2 + (2 * u_p - 1) * (u_p - s * s) + 2 * u_p**2 - u_p))
+
+    def integrand(s):
+        return 2 / mpmath.sqrt(-(2 * (u_p - s * s) ** 2 + (2 * u_p - 1) * (u_p - s * s) + 2 * u_p**2 - u_p))
+
     return mpmath.quad(integrand, [0, mpmath.sqrt(u_p)]) + mpmath.quad(integrand, [0, mpmath.sqrt(u_p - u_obs)])
+
+
+def impact_of_azimuth(r, phi):
+    """mpmath: the impact parameter b of the light a static observer at r receives from sky azimuth φ:
+    swept(b, r) = φ, for light that has passed its periastron (seen less than 90° from the hole)."""
+    b_most = r / mpmath.sqrt(1 - 2 / mpmath.mpf(r))  # seen at 90° from the hole
+    return mpmath.findroot(lambda b: swept(b, r) - phi, (3 * mpmath.sqrt(3) * (1 + 1e-12), b_most * (1 - 1e-12)),
+                           solver="illinois")
 
 
 def static_angle_of_azimuth(r, phi):
     """mpmath: the angle from the hole at which the static observer at r sees the light of sky azimuth
-    φ (ring k: φ = kπ), from b with swept(b, r) = φ and sin α = (b/r)√(1 − 2/r) (light that has
-    passed its periastron: α < 90°)."""
-    b_most = r / mpmath.sqrt(1 - 2 / mpmath.mpf(r))  # seen at 90° from the hole
-    b = mpmath.findroot(lambda b: swept(b, r) - phi, (3 * mpmath.sqrt(3) * (1 + 1e-12), b_most * (1 - 1e-12)),
-                        solver="illinois")
+    φ (ring k: φ = kπ): sin α = (b/r)√(1 − 2/r) with b = impact_of_azimuth(r, φ)."""
+    b = impact_of_azimuth(r, phi)
     return float(mpmath.degrees(mpmath.asin(b / r * mpmath.sqrt(1 - 2 / mpmath.mpf(r)))))
+
+
+def static_amplification(r, phi_sky, phi):
+    """mpmath: the amplification f = dΩ_seen/dΩ_sky = sin α |dα| / (sin φ★ |dφ★|) of the image at sky
+    azimuth φ of a point φ★ from e_r (|dφ★| = |dφ|): dα/dφ = (dα/db)/(dφ/db), dα/db = √(1 − 2/r)/(r cos α)."""
+    r = mpmath.mpf(r)
+    b = impact_of_azimuth(r, phi)
+    alpha = mpmath.asin(b / r * mpmath.sqrt(1 - 2 / r))
+    dalpha_db = mpmath.sqrt(1 - 2 / r) / (r * mpmath.cos(alpha))
+    dphi_db = mpmath.diff(lambda b_: swept(b_, r), b)
+    return float(abs(mpmath.sin(alpha) * dalpha_db / dphi_db / mpmath.sin(phi_sky)))
 
 
 @pytest.mark.parametrize("r", [4.0, 10.0, 30.0])
@@ -63,6 +81,9 @@ def test_static_observer_numbers_are_the_closed_forms(r):
     assert value("edge.from_centre", scene) == pytest.approx(synge(r), abs=1e-7)  # looking at the hole
     for where in ("away", "ahead", "behind"):
         assert value(f"one_plus_z.{where}", scene) == pytest.approx(math.sqrt(1 - 2 / r), rel=1e-12)
+        assert value(f"z.{where}", scene) == pytest.approx(math.sqrt(1 - 2 / r) - 1, rel=1e-11)
+        assert value(f"intensity.{where}", scene) == pytest.approx((1 - 2 / r) ** -2, rel=1e-12)
+    assert value("fov", scene) == 120.0
     assert value("speed", scene) == pytest.approx(0.0, abs=1e-12)
 
 
@@ -88,6 +109,36 @@ def test_a_star_image_is_where_its_azimuth_says():
         static_angle_of_azimuth(30.0, 2 * mpmath.pi - phi_star), abs=1e-7)
     assert value("image.Sirius.2", scene) == pytest.approx(
         static_angle_of_azimuth(30.0, 2 * mpmath.pi + phi_star), abs=1e-9)
+
+
+def test_a_star_image_is_as_bright_as_the_quadrature_says():
+    """The same images' amplification f (the solid-angle ratio from mpmath's quadrature and its
+    derivative in b), their distance from the edge, and their magnitude against the star seen from
+    far away, −2.5 log₁₀(f (1 − 2/r)⁻²) with the static observer's blueshift (only f when the
+    intensity effect is off)."""
+    scene = static_scene(30.0).with_changes({"observer.longitude": -78.713, "observer.latitude": 10.716})
+    local = View.from_scene(scene).to_sky.T @ sky_objects()["Sirius"].direction
+    phi_star = mpmath.atan2(mpmath.hypot(*map(mpmath.mpf, local[1:])), local[0])
+    for order, phi in ((0, phi_star), (1, 2 * mpmath.pi - phi_star), (2, 2 * mpmath.pi + phi_star)):
+        f = static_amplification(30.0, phi_star, phi)
+        assert value(f"image.Sirius.{order}.f", scene) == pytest.approx(f, rel=1e-6)
+        assert value(f"image.Sirius.{order}.from_edge", scene) == pytest.approx(
+            static_angle_of_azimuth(30.0, phi) - synge(30.0), abs=1e-7)
+        magnitude = -2.5 * math.log10(f * (1 - 2 / 30.0) ** -2)
+        assert value(f"image.Sirius.{order}.mag", scene) == pytest.approx(magnitude, abs=1e-5)
+        dim = scene.with_changes({"effects.intensity": False})
+        assert value(f"image.Sirius.{order}.mag", dim) == pytest.approx(-2.5 * math.log10(f), abs=1e-5)
+
+
+def test_orbit_settings_are_the_scenes_and_only_where_the_orbit_has_them():
+    flyby = Scene.from_dict({"observer": {"motion": "hyperbolic", "r_periastron": 3.5, "v_infinity": 0.472,
+                                          "tau": -80.0}})
+    assert value("periastron", flyby) == 3.5 and value("v_infinity", flyby) == 0.472
+    assert quantity("periastron", flyby) == f"3.5{NBSP}M" and quantity("v_infinity", flyby) == f"0.472{NBSP}c"
+    with pytest.raises(PlaceholderError, match="parabolic or hyperbolic"):
+        value("periastron", static_scene(10.0))
+    with pytest.raises(PlaceholderError, match="hyperbolic"):
+        value("v_infinity", Scene.from_dict({"observer": {"motion": "parabolic", "r_periastron": 4.5}}))
 
 
 def test_motion_numbers_are_the_closed_forms():
@@ -142,7 +193,7 @@ camera = {{ look = "hole", fov = 120.0 }}
 title = "Edge"
 caption = "Edge at {{silhouette}}."
 text = "At r = {{r}} the edge is {{silhouette:3}} from the hole, the ring {{ring:3}}; 1 + z = {{one_plus_z.away:4}}."
-teacher = "The silhouette spans {{silhouette.across:3}}."
+teacher = "The silhouette spans {{silhouette.across:3}}; the sky {{intensity.away:2}} times brighter (z = {{z.away}})."
 [[step.question]]
 prompt = "How far from the hole is the Einstein ring?"
 answer = "{{ring:2}}"
@@ -150,6 +201,10 @@ tolerance = 0.5
 unit = "°"
 explain = "The ring is {{ring:2}} from the hole."
 """
+
+
+def blank_pictures(scenes):
+    return [np.zeros((4, 4, 3), np.uint8)] * len(scenes)
 
 
 def write_lesson(tmp_path, r):
@@ -170,16 +225,23 @@ def test_changing_r_changes_every_number_in_the_lesson(tmp_path, r):
             f"1 + z = {blue:.4f}.")
     assert step.text == text
     assert step.caption == f"Edge at {edge:.1f}°."
-    assert step.teacher == f"The silhouette spans {2 * edge:.3f}°."
+    brighter, z = f"{(1 - 2 / r) ** -2:.2f}", f"{blue - 1:.3f}".replace("-", "\u2212")
+    assert step.teacher == f"The silhouette spans {2 * edge:.3f}°; the sky {brighter} times brighter (z = {z})."
     question = step.questions[0]
     assert question.answer == round(ring, 2) and question.explain[0] == f"The ring is {ring:.2f}° from the hole."
     assert question.judge(f"{ring:.1f}").right and not question.judge(f"{ring + 1:.1f}").right
     assert step.template.text.startswith("At r = {r} the edge is {silhouette:3}")  # the editor's copy
     record = lesson_dict(lesson)["steps"][0]
     assert record["text"] == text and record["questions"][0]["answer"] == round(ring, 2)
-    page = worksheet_html(lesson, answers=True, render=lambda scenes: [np.zeros((4, 4, 3), np.uint8)] * len(scenes))
-    for number in (f"{edge:.3f}°", f"{ring:.3f}°", f"{blue:.4f}", f"{2 * edge:.3f}°", f"{ring:.2f}°"):
+    page = worksheet_html(lesson, answers=True, render=blank_pictures)
+    numbers = (f"{edge:.3f}°", f"{ring:.3f}°", f"{blue:.4f}", f"{2 * edge:.3f}°", f"{ring:.2f}°", brighter, z)
+    for number in numbers:
         assert number in page.replace(NBSP, " ")
+    # and none of them is what the same lesson says at another r: every number moved with r
+    other = Lesson.load(write_lesson(tmp_path, 2 * r))
+    other_page = worksheet_html(other, answers=True, render=blank_pictures)
+    assert not [number for number in numbers if number in other_page.replace(NBSP, " ")]
+    assert other.steps[0].questions[0].answer != question.answer
 
 
 def test_a_placeholder_the_step_cannot_give_names_file_step_and_field(tmp_path):
@@ -196,4 +258,5 @@ def test_a_lesson_resolved_in_french_writes_a_decimal_comma(tmp_path):
 
     step = resolved(Lesson.load(write_lesson(tmp_path, 10.0)), "fr").steps[0]
     assert step.caption == f"Edge at {synge(10.0):.1f}°.".replace(".", ",", 1)
-    assert step.questions[0].explain[0] == f"The ring is {round(value('ring', static_scene(10.0)), 2)}° from the hole.".replace(".", ",", 1)
+    ring = round(value("ring", static_scene(10.0)), 2)
+    assert step.questions[0].explain[0] == f"The ring is {ring}° from the hole.".replace(".", ",", 1)
