@@ -20,6 +20,60 @@ VEC aberrate(VEC n, VEC v_hat, REAL speed, REAL gamma, REAL one_minus_speed, out
 DEFINE_ABERRATE(float, vec3)
 #ifdef HAS_FP64  // GL 4.0 or ARB_gpu_shader_fp64 (GLSLProfile in relviz/render/gl.py)
 DEFINE_ABERRATE(double, dvec3)
+
+// Double precision has no transcendental functions in GLSL: the deep zooms' chain (PRECISE_DIRECTIONS)
+// takes these, each within a few units in the last place of its numpy twin (np.arctan2, np.log,
+// np.sin and np.cos; tests/render/test_glsl_parity.py), from +, −, ×, / and sqrt alone.
+const double PI_D = 3.14159265358979323846lf;
+const double HALF_PI_HI = 1.57079632673412561417lf;  // π/2 to 33 bits: k · HALF_PI_HI is exact
+const double HALF_PI_LO = 6.07710050650619224932e-11lf;  // π/2 − HALF_PI_HI
+const double LN2_D = 0.693147180559945309417lf;
+
+// np.arctan2: reduced to t = min/max ∈ [0, 1], halved three times by atan t = 2 atan(t/(1 + √(1 + t²)))
+// (t ≤ tan(π/32)), then its series to t¹⁹ (the next term < 1e-18).
+double atan2_d(double y, double x) {
+    double ax = abs(x), ay = abs(y);
+    double t = max(ax, ay) > 0.0lf ? min(ax, ay) / max(ax, ay) : 0.0lf;
+    for (int i = 0; i < 3; ++i) t = t / (1.0lf + sqrt(1.0lf + t * t));
+    double t2 = t * t, series = 0.0lf;
+    for (int k = 19; k >= 1; k -= 2) series = 1.0lf / double(k) - t2 * series;
+    double angle = 8.0lf * t * series;
+    if (ay > ax) angle = 0.5lf * PI_D - angle;
+    if (x < 0.0lf) angle = PI_D - angle;
+    return y < 0.0lf ? -angle : angle;
+}
+
+// np.log of a positive normal double: x = m 2^e with m ∈ [√½, √2) read from its bits, ln m = 2 atanh s,
+// s = (m − 1)/(m + 1) (|s| ≤ 0.172), by its series to s²⁵ (the next term < 1e-19).
+double log_d(double x) {
+    uvec2 bits = unpackDouble2x32(x);
+    int e = int((bits.y >> 20) & 0x7ffu) - 1023;
+    double m = packDouble2x32(uvec2(bits.x, (bits.y & 0x000fffffu) | 0x3ff00000u));
+    if (m > 1.41421356237309504880lf) {
+        m *= 0.5lf;
+        e += 1;
+    }
+    double s = (m - 1.0lf) / (m + 1.0lf), s2 = s * s, series = 0.0lf;
+    for (int k = 25; k >= 1; k -= 2) series = 1.0lf / double(k) + s2 * series;
+    return double(e) * LN2_D + 2.0lf * s * series;
+}
+
+// (np.sin, np.cos): a = k π/2 + u, |u| ≤ π/4 (Cody–Waite, exact for |a| < 2²⁰), Taylor to u¹⁹ and u¹⁸
+// (the next terms < 1e-19), then the quadrant.
+dvec2 sin_cos_d(double a) {
+    double k = round(a / (0.5lf * PI_D));
+    double u = (a - k * HALF_PI_HI) - k * HALF_PI_LO, u2 = u * u;
+    double s = 0.0lf, c = 0.0lf;
+    for (int n = 10; n >= 1; --n) {
+        s = 1.0lf - u2 * s / double((2 * n + 1) * (2 * n));
+        c = 1.0lf - u2 * c / double((2 * n) * (2 * n - 1));
+    }
+    s *= u;
+    int quadrant = int(k - 4.0lf * floor(0.25lf * k));
+    dvec2 sc = quadrant == 0 ? dvec2(s, c) : quadrant == 1 ? dvec2(c, -s) : quadrant == 2 ? dvec2(-s, -c)
+                                                                                       : dvec2(-c, s);
+    return sc;
+}
 #endif
 
 // relviz.physics.optics._look_angle: angle from e_r, precise near 0 and π.
@@ -100,6 +154,27 @@ vec2 branch_azimuth(sampler2D table, int row, float edge_offset, vec4 branch, in
     vec2 lookup = hermite_lookup(table, row, edge_variable(eps, LINEAR_SCALE), branch.y, branch.z, n);
     return vec2(lookup.x, abs(lookup.y * (1.0 / eps + 1.0 / LINEAR_SCALE)));
 }
+
+#ifdef HAS_FP64
+// branch_azimuth in double precision (deep zooms): the table's texels carry φ∞ and dφ∞/dx as float
+// pairs (hi, slope hi, lo, slope lo: relviz.render.passes table_texels), branch = (side, x0, dx,
+// |far end − edge|) in double, and the Hermite interpolant is relviz.physics.table.Branch.hermite's.
+// Returns φ∞ (double) and |dφ∞/dψ| (float: it scales the light, not positions).
+double branch_azimuth_d(sampler2D table, int row, double edge_offset, dvec4 branch, int n, out float dphi_dpsi) {
+    double eps = clamp(branch.x * edge_offset, min(double(EDGE_DISTANCE), branch.w), branch.w);
+    double x = -log_d(eps) - eps / double(LINEAR_SCALE);
+    double u = clamp((x - branch.y) / branch.z, 0.0lf, double(n - 1) - 1e-9lf);
+    int i = int(floor(u));
+    double t = u - double(i);
+    vec4 a = texelFetch(table, ivec2(i, row), 0), b = texelFetch(table, ivec2(i + 1, row), 0);
+    double phi_a = double(a.x) + double(a.z), phi_b = double(b.x) + double(b.z);
+    double slope_a = (double(a.y) + double(a.w)) * branch.z, slope_b = (double(b.y) + double(b.w)) * branch.z;
+    double c2 = 3.0lf * (phi_b - phi_a) - 2.0lf * slope_a - slope_b, c3 = 2.0lf * (phi_a - phi_b) + slope_a + slope_b;
+    double slope = (slope_a + t * (2.0lf * c2 + 3.0lf * t * c3)) / branch.z;
+    dphi_dpsi = float(abs(slope * (1.0lf / eps + 1.0lf / double(LINEAR_SCALE))));
+    return phi_a + t * (slope_a + t * (c2 + t * c3));
+}
+#endif
 
 // relviz.physics.table.DeflectionTable.lookup, its f: the lens factor dΩ_P/dΩ_sky =
 // sin ψ / (|sin φ∞| |dφ∞/dψ|), tending to 1/(dφ∞/dψ)² on the axis (sin ψ → 0).

@@ -1,7 +1,7 @@
 // The sky, per pixel: viewing direction → aberration → look angle → table → sky → shift → colour,
 // through the display transform (colour.glsl: display_encode) into the frame; LINEAR_OUTPUT writes
 // the linear light instead (a float target, where the stars are added before shaders/display.glsl),
-// OUTPUT_SKY_DIRECTION each pixel's sky direction, for accuracy checks.
+// OUTPUT_SKY_DIRECTION each pixel centre's sky direction (less an anchor), for accuracy checks.
 // The GLSL twin of relviz.render.numpy_renderer.sky_radiance; switches and styles arrive as #defines
 // (ABERRATION, DOPPLER, INTENSITY, LENSING, GRAVITATIONAL_SHIFT, AMPLIFICATION_MAP, FLAT, MAXIMAL,
 // BACKGROUND_*, STEREOGRAPHIC, SUPERSAMPLE and the SkyStyle constants).
@@ -32,13 +32,19 @@ uniform float u_observer_gamma_in_effects;
 
 uniform float u_r;
 uniform vec2 u_edges;       // π − ψ_a, π − ψ_b: the edges as angles from the hole direction
-#ifdef PRECISE_DIRECTIONS   // deep zooms: the direction chain in double precision
+#ifdef PRECISE_DIRECTIONS   // the direction chain in double precision (relviz.render.precision)
 uniform dmat3 u_camera_d;
 uniform double u_plane_scale_d;
 uniform dvec3 u_observer_direction_d;
 uniform dvec4 u_observer_boost_d;
-uniform dvec4 u_edges_sc;   // sin and cos of π − ψ_a, then of π − ψ_b
+uniform dvec4 u_effects_frame_boost_d;
+uniform dvec2 u_edges_d;
+uniform dvec4 u_branch0_d;
+uniform dvec4 u_branch1_d;
+uniform dmat3 u_to_sky_d;
+uniform dvec3 u_sky_anchor_d;
 #endif
+uniform vec3 u_sky_anchor;  // OUTPUT_SKY_DIRECTION writes the sky direction less this (float32 keeps the difference)
 uniform sampler2D u_table;  // rows: our sky, region III's sky; texels (φ∞, dφ∞/dx)
 uniform vec4 u_branch0;     // side, x0, dx, |far end − edge| (see branch_azimuth)
 uniform vec4 u_branch1;
@@ -79,34 +85,16 @@ vec3 pixel_direction(vec2 pixel) {
 }
 
 #ifdef PRECISE_DIRECTIONS
-// pixel_direction and the observer → free-fall aberration in double precision, and the offsets to
-// the edges from sin(δ_e − δ) = sin δ_e cos δ − cos δ_e sin δ (cos δ = −n.x, sin δ = |n.yz|): a
-// look direction within nano-radians of the silhouette keeps its distance to it (Fig. 11 zooms).
-float small_asin(double x) {
-    // asin by its series where it is small (a software rasteriser's asin loses ~5e-7 near 0), else
-    // as an atan (llvmpipe's float32 asin errs by up to 4e-4 rad, its atan by 2e-6)
-    return abs(x) < 1e-2lf ? float(x * (1.0lf + x * x * (1.0lf / 6.0lf + x * x * 0.075lf)))
-                           : atan(float(x), float(sqrt(1.0lf - x * x)));
-}
-
-vec3 precise_free_fall_direction(vec2 pixel, out vec2 edge_offsets, out float omega_p_over_obs) {
+// pixel_direction in double precision
+dvec3 pixel_direction_d(vec2 pixel) {
     dvec2 ab = dvec2(double(pixel.x) - 0.5lf * double(u_size.x), 0.5lf * double(u_size.y) - double(pixel.y))
                * u_plane_scale_d;
     double rho2 = dot(ab, ab);
 #ifdef STEREOGRAPHIC
-    dvec3 d = dvec3(2.0lf * ab, 1.0lf - rho2) / (1.0lf + rho2);
+    return dvec3(2.0lf * ab, 1.0lf - rho2) / (1.0lf + rho2);
 #else
-    dvec3 d = normalize(dvec3(ab, 1.0lf));
+    return normalize(dvec3(ab, 1.0lf));
 #endif
-    dvec3 n = u_camera_d * d;
-    double doppler = 1.0lf;
-    dvec4 v = u_observer_boost_d;
-    if (v.x > 0.0lf) n = aberrate(n, u_observer_direction_d, v.x, v.y, v.z, doppler);
-    omega_p_over_obs = float(doppler);
-    double across = length(n.yz);
-    edge_offsets = vec2(small_asin(u_edges_sc.x * -n.x - u_edges_sc.y * across),
-                        small_asin(u_edges_sc.z * -n.x - u_edges_sc.w * across));
-    return vec3(n);
 }
 #endif
 
@@ -119,40 +107,57 @@ struct Ray {
     vec2 edge_offsets;      // δ_a − δ, δ_b − δ
     float omega_e_over_p;   // ω_E/ω_P
     float kin;              // ω_E/ω_obs: the kinematic part 1 + z_kin
+#ifdef PRECISE_DIRECTIONS
+    dvec3 n_p_d, n_e_d;     // n_p, n_e and the edge offsets in double precision
+    dvec2 edge_offsets_d;
+#endif
 };
 
 // The viewing direction through the frames: observer → P → E with aberration on; with it off the
 // observer's directions are taken as E's, and P's follow from them.
 Ray trace_ray(vec2 pixel) {
     Ray ray;
-    vec3 n_obs = u_camera * pixel_direction(pixel);
-#ifdef ABERRATION
-    float omega_p_over_obs = 1.0;
+    float ratio = 1.0;  // ω_P/ω_obs (aberration on) or ω_P/ω_E (off)
 #ifdef PRECISE_DIRECTIONS
-    vec2 precise_offsets;
-    ray.n_p = precise_free_fall_direction(pixel, precise_offsets, omega_p_over_obs);
+    dvec3 n_obs = u_camera_d * pixel_direction_d(pixel);
+    dvec4 v = u_observer_boost_d, u = u_effects_frame_boost_d;
+    double ratio_d = 1.0lf, unused;
+#ifdef ABERRATION
+    ray.n_p_d = v.x > 0.0lf ? aberrate(n_obs, u_observer_direction_d, v.x, v.y, v.z, ratio_d) : n_obs;
+    ray.n_e_d = u.x > 0.0lf ? aberrate(ray.n_p_d, dvec3(-1.0lf, 0.0lf, 0.0lf), u.x, u.y, u.z, unused) : ray.n_p_d;
 #else
-    vec4 v = u_observer_boost;
-    ray.n_p = v.x > 0.0 ? aberrate(n_obs, u_observer_direction, v.x, v.y, v.z, omega_p_over_obs) : n_obs;
+    ray.n_e_d = n_obs;
+    ray.n_p_d = u.x > 0.0lf ? aberrate(n_obs, dvec3(1.0lf, 0.0lf, 0.0lf), u.x, u.y, u.z, ratio_d) : n_obs;
 #endif
-    vec4 u = u_effects_frame_boost;
-    ray.omega_e_over_p = effects_frame_ratio(u, ray.n_p);
-    float unused;
-    ray.n_e = u.x > 0.0 ? aberrate(ray.n_p, vec3(-1.0, 0.0, 0.0), u.x, u.y, u.z, unused) : ray.n_p;
-    ray.kin = ray.omega_e_over_p * omega_p_over_obs;
+    double delta = atan2_d(length(ray.n_p_d.yz), -ray.n_p_d.x);
+    ray.edge_offsets_d = u_edges_d - delta;
+    ray.n_p = vec3(ray.n_p_d);
+    ray.n_e = vec3(ray.n_e_d);
+    ratio = float(ratio_d);
+    ray.delta = float(delta);
+    ray.psi = float(PI_D - delta);
+    ray.edge_offsets = vec2(ray.edge_offsets_d);
 #else
-    vec4 u = u_effects_frame_boost;
+    vec3 n_obs = u_camera * pixel_direction(pixel);
+    vec4 v = u_observer_boost, u = u_effects_frame_boost;
+    float unused;
+#ifdef ABERRATION
+    ray.n_p = v.x > 0.0 ? aberrate(n_obs, u_observer_direction, v.x, v.y, v.z, ratio) : n_obs;
+    ray.n_e = u.x > 0.0 ? aberrate(ray.n_p, vec3(-1.0, 0.0, 0.0), u.x, u.y, u.z, unused) : ray.n_p;
+#else
     ray.n_e = n_obs;
-    float omega_p_over_e = 1.0;
-    ray.n_p = u.x > 0.0 ? aberrate(ray.n_e, vec3(1.0, 0.0, 0.0), u.x, u.y, u.z, omega_p_over_e) : ray.n_e;
-    ray.omega_e_over_p = 1.0 / omega_p_over_e;
-    ray.kin = kinematic_ratio(ray.n_e, u_observer_velocity_in_effects, u_observer_gamma_in_effects);
+    ray.n_p = u.x > 0.0 ? aberrate(n_obs, vec3(1.0, 0.0, 0.0), u.x, u.y, u.z, ratio) : n_obs;
 #endif
     ray.psi = look_angle(ray.n_p);
     ray.delta = atan(length(ray.n_p.yz), -ray.n_p.x);
     ray.edge_offsets = u_edges - ray.delta;
-#if defined PRECISE_DIRECTIONS && defined ABERRATION
-    ray.edge_offsets = mix(ray.edge_offsets, precise_offsets, lessThan(abs(precise_offsets), vec2(0.5)));
+#endif
+#ifdef ABERRATION
+    ray.omega_e_over_p = effects_frame_ratio(u_effects_frame_boost, ray.n_p);
+    ray.kin = ray.omega_e_over_p * ratio;
+#else
+    ray.omega_e_over_p = 1.0 / ratio;
+    ray.kin = kinematic_ratio(ray.n_e, u_observer_velocity_in_effects, u_observer_gamma_in_effects);
 #endif
     return ray;
 }
@@ -162,19 +167,42 @@ struct Landing {
     int origin;   // SKY, OTHER_SKY, WHITE_HOLE, HORIZON
     vec3 sky;     // direction on that sky's sphere (off the skies: any smooth field, for the footprint)
     float lens;
+#ifdef PRECISE_DIRECTIONS
+    dvec3 sky_d;  // sky in double precision
+#endif
 };
 
 Landing land(Ray ray) {
 #if defined LENSING && !defined FLAT
-    Landing hit = Landing(ray_origin(u_r, ray.edge_offsets, MAXIMAL_EXTENSION), ray.n_p, 1.0);
+    Landing hit;
+    hit.origin = ray_origin(u_r, ray.edge_offsets, MAXIMAL_EXTENSION);
+    hit.lens = 1.0;
+    hit.sky = ray.n_p;
+#ifdef PRECISE_DIRECTIONS
+    hit.sky_d = ray.n_p_d;
+#endif
     if (hit.origin == SKY || hit.origin == OTHER_SKY) {
         bool ours = hit.origin == SKY;
-        vec2 phi = branch_azimuth(u_table, ours ? 0 : 1, ours ? ray.edge_offsets.x : ray.edge_offsets.y,
-                                  ours ? u_branch0 : u_branch1, u_table_n);
-        hit.sky = sky_direction(phi.x, ray.n_p);
-        hit.lens = lens_factor(sin(ray.delta), phi.x, phi.y) / (ray.omega_e_over_p * ray.omega_e_over_p);
+#ifdef PRECISE_DIRECTIONS
+        float dphi_dpsi;
+        double phi = branch_azimuth_d(u_table, ours ? 0 : 1, ours ? ray.edge_offsets_d.x : ray.edge_offsets_d.y,
+                                      ours ? u_branch0_d : u_branch1_d, u_table_n, dphi_dpsi);
+        dvec3 n = ray.n_p_d, across = length(n.yz) > 0.0lf ? dvec3(0.0lf, n.yz) / length(n.yz)
+                                                          : dvec3(0.0lf, 1.0lf, 0.0lf);
+        dvec2 sc = sin_cos_d(phi);
+        hit.sky_d = sc.y * dvec3(1.0lf, 0.0lf, 0.0lf) + sc.x * across;  // sky_direction in double
+        hit.sky = vec3(hit.sky_d);
+        vec2 azimuth = vec2(float(phi), dphi_dpsi);
+#else
+        vec2 azimuth = branch_azimuth(u_table, ours ? 0 : 1, ours ? ray.edge_offsets.x : ray.edge_offsets.y,
+                                      ours ? u_branch0 : u_branch1, u_table_n);
+        hit.sky = sky_direction(azimuth.x, ray.n_p);
+#endif
+        hit.lens = lens_factor(sin(ray.delta), azimuth.x, azimuth.y) / (ray.omega_e_over_p * ray.omega_e_over_p);
     }
     return hit;
+#elif defined PRECISE_DIRECTIONS
+    return Landing(SKY, ray.n_e, 1.0, ray.n_e_d);
 #else
     return Landing(SKY, ray.n_e, 1.0);
 #endif
@@ -242,20 +270,32 @@ vec3 observed_light(Ray ray, Landing hit, vec2 emitted) {
     return dark ? vec3(0.0) : intensity * blackbody_rgb(observed_t);
 }
 
+#ifdef OUTPUT_SKY_DIRECTION
+// For accuracy checks, at the pixel centre: the sky direction less u_sky_anchor (float32 keeps the
+// difference to the precision of the chain), and 1 where the ray comes from a sky (else all 0).
+vec4 sky_offset(vec2 pixel) {
+    Landing hit = land(trace_ray(pixel));
+    if (hit.origin != SKY && hit.origin != OTHER_SKY) return vec4(0.0);
+#ifdef PRECISE_DIRECTIONS
+    return vec4(vec3(u_to_sky_d * hit.sky_d - u_sky_anchor_d), 1.0);
+#else
+    return vec4(u_to_sky * hit.sky - u_sky_anchor, 1.0);
+#endif
+}
+#endif
+
 vec3 sample_radiance(vec2 pixel) {
     Ray ray = trace_ray(pixel);
     Landing hit = land(ray);
-    vec3 world = u_to_sky * hit.sky;
-#ifdef OUTPUT_SKY_DIRECTION  // for accuracy checks: the sky direction itself, 0 off the skies
-    return (hit.origin == SKY || hit.origin == OTHER_SKY) ? world : vec3(0.0);
-#else
-    return observed_light(ray, hit, emission(hit.origin, world));
-#endif
+    return observed_light(ray, hit, emission(hit.origin, u_to_sky * hit.sky));
 }
 
 void main() {
     vec2 fragment = gl_FragCoord.xy - u_origin;
     vec2 corner = vec2(fragment.x - 0.5, u_size.y - fragment.y - 0.5);  // top-left of this pixel
+#ifdef OUTPUT_SKY_DIRECTION
+    frag_color = sky_offset(corner + 0.5);
+#else
     vec3 total = vec3(0.0);
     for (int j = 0; j < SUPERSAMPLE; ++j) {
         for (int i = 0; i < SUPERSAMPLE; ++i) {
@@ -264,10 +304,11 @@ void main() {
         }
     }
     total /= float(SUPERSAMPLE * SUPERSAMPLE);
-#if defined LINEAR_OUTPUT || defined OUTPUT_SKY_DIRECTION
+#ifdef LINEAR_OUTPUT
     frag_color = vec4(total, 1.0);
 #else
     frag_color = vec4(display_encode(total, u_display_scale), 1.0);
+#endif
 #endif
 }
 #endif

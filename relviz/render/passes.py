@@ -21,7 +21,7 @@ import numpy as np
 
 from relviz.colour import load_blackbody_table
 from relviz.physics.camera import _plane_scale
-from relviz.physics.optics import AMPLIFICATION_CAP, EFFECTS
+from relviz.physics.optics import AMPLIFICATION_CAP, EFFECTS, trace
 from relviz.physics.rays import OTHER_SKY, SKY
 from relviz.physics.spacetime import lorentz_factor
 from relviz.physics.table import EDGE_DISTANCE, LINEAR_SCALE
@@ -29,7 +29,7 @@ from relviz.render import RenderNotice
 from relviz.render import stars as star_module
 from relviz.render.context import check_size, size_limits
 from relviz.render.glsl import GLSLProfile, shader_source
-from relviz.render.precision import FOV_DEG, precise_directions, precise_star_images
+from relviz.render.precision import FOV_DEG, choose_precision
 from relviz.render.sky_style import STYLE
 from relviz.scene import Scene
 from relviz.view import View
@@ -44,10 +44,10 @@ FLOAT32_ZOOM_NOTICE = ("this OpenGL has no double precision (needs GL 4.0 or ARB
                        "misplace the silhouette's edge (docs/bench.md)")
 
 
-def sky_defines(scene: Scene, fp64: bool = True, precise: bool | None = None) -> dict[str, object]:
+def sky_defines(scene: Scene, fp64: bool = True, precise: bool = False) -> dict[str, object]:
     """The #defines of the sky program for a scene: one variant per combination of switches
-    (``fp64``: whether the context has double precision for the directions of deep zooms; ``precise``:
-    trace them in double, or float32, whatever relviz.render.precision would choose)."""
+    (``fp64``: whether the context has double precision; ``precise``: trace the directions in double,
+    as relviz.render.precision.choose_precision says for the view and its size)."""
     defines: dict[str, object] = {
         "SUPERSAMPLE": int(scene.render.supersample),
         "LINEAR_SCALE": float(LINEAR_SCALE),
@@ -72,7 +72,7 @@ def sky_defines(scene: Scene, fp64: bool = True, precise: bool | None = None) ->
         defines["MAXIMAL"] = True
     if scene.camera.projection == "stereographic":
         defines["STEREOGRAPHIC"] = True
-    if fp64 and (precise_directions(scene) if precise is None else precise):
+    if fp64 and precise:
         defines["PRECISE_DIRECTIONS"] = True
     return defines
 
@@ -196,7 +196,7 @@ class SceneRenderer:
             self.notices.append(text)
             warnings.warn(text, RenderNotice, stacklevel=3)
 
-    def _sky_program(self, scene: Scene, precise: bool | None = None, **extra) -> moderngl.Program:
+    def _sky_program(self, scene: Scene, precise: bool, **extra) -> moderngl.Program:
         if scene.camera.fov < PRECISE_BELOW_FOV_DEG and not self.profile.fp64:
             self._notice(FLOAT32_ZOOM_NOTICE)
         return self.program("sky.glsl", {**sky_defines(scene, self.profile.fp64, precise), **extra})
@@ -217,24 +217,18 @@ class SceneRenderer:
         return self._targets[key]
 
     def _upload_table(self, view: View):
-        """The table as a 2-row float texture of (φ∞, dφ∞/dx) at the nodes (Hermite data), and our
+        """The table as a 2-row float texture of its Hermite data at the nodes (table_texels), and our
         sky's inverse grid (ln ε on a uniform grid of φ∞) as a 1-row one."""
         table = view.table
         key = None if table is None else (table.r, table.samples)
         if key == self._table_key and self._table_texture is not None:
             return
-        n = table.samples if table is not None else 2
-        data = np.zeros((2, n, 2), dtype="f4")
-        if table is not None:
-            for row, origin in enumerate((SKY, OTHER_SKY)):
-                branch = table.branch(origin)
-                if branch is not None:
-                    data[row, :, 0] = branch.phi
-                    data[row, :, 1] = branch.slope
+        data = table_texels(table)
+        n = data.shape[1]
         if self._table_texture is None or self._table_texture.size != (n, 2):
             if self._table_texture is not None:
                 self._table_texture.release()
-            self._table_texture = self.ctx.texture((n, 2), 2, dtype="f4")
+            self._table_texture = self.ctx.texture((n, 2), 4, dtype="f4")
             self._table_texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self._table_texture.write(data.tobytes())
         inverse = np.zeros(2, dtype="f4") if table is None else table.branch(SKY).inverse_grid[2].astype("f4")
@@ -285,19 +279,20 @@ class SceneRenderer:
         padded = scene.sky.stars or linear  # drawn into the float target, the stars added there
         check_size(self._size_limits, width, height, STAR_PAD if padded else 0)
         black = sky_is_black(scene)
+        precision = choose_precision(view, width, height)
         start, cpu_start = time.perf_counter(), time.thread_time()
         if scene.sky.stars or not black:
             view.table  # built (and cached) on first use, so that table_ms is the per-frame table cost
             self._upload_table(view)
         table_done = time.perf_counter()
-        sky = None if black else self._sky_program(scene, **({"LINEAR_OUTPUT": True} if padded else {}))
+        sky = None if black else self._sky_program(scene, precision.sky, **({"LINEAR_OUTPUT": True} if padded else {}))
         display_scale = float(scene.render.exposure * STYLE.display_gain)
         if sky is not None:
             put = _uniform_setter(sky)
             self._set_view_uniforms(put, view, width, height)
             put("u_origin", (float(STAR_PAD), float(STAR_PAD)) if padded else (0.0, 0.0))
             put("u_display_scale", display_scale)
-        star_pass = self._star_pass(view, width, height) if scene.sky.stars else None
+        star_pass = self._star_pass(view, width, height, precision.stars) if scene.sky.stars else None
         setup_done, cpu_done = time.perf_counter(), time.thread_time()
         self.ctx.disable(moderngl.BLEND)
         if padded:
@@ -342,23 +337,32 @@ class SceneRenderer:
 
     def sky_directions(self, view: View, width: int, height: int, precise: bool | None = None) -> np.ndarray:
         """(H, W, 3) sky directions the shader computes at pixel centres (0 where no sky is seen), in
-        the precision relviz.render.precision chooses, or double/float32 as ``precise`` says."""
+        the precision relviz.render.precision chooses, or double/float32 as ``precise`` says. The
+        shader writes each direction less an anchor, the reference's at the frame's centre, so that
+        the float32 target keeps the directions to the precision of the chain."""
         texture, fbo = self.linear_target(width, height)
         fbo.use()
         self.ctx.disable(moderngl.BLEND)
         self._upload_table(view)
+        if precise is None:
+            precise = choose_precision(view, width, height).sky
         program = self._sky_program(view.scene, precise, SUPERSAMPLE=1, OUTPUT_SKY_DIRECTION=True)
-        self._set_view_uniforms(_uniform_setter(program), view, width, height)
+        put = _uniform_setter(program)
+        self._set_view_uniforms(put, view, width, height)
+        anchor = _centre_sky_direction(view)
+        put("u_sky_anchor", tuple(anchor))
+        put("u_sky_anchor_d", tuple(float(x) for x in anchor))
         self.draw_fullscreen(program)
-        data = np.frombuffer(texture.read(), dtype="f4").reshape(height, width, 4)
-        return data[::-1, :, :3].astype(float)
+        data = np.frombuffer(texture.read(), dtype="f4").reshape(height, width, 4)[::-1].astype(float)
+        return np.where(data[..., 3:] > 0.5, anchor + data[..., :3], 0.0)
 
     def star_images(self, view: View, width: int, height: int) -> star_module.StarSprites:
         """The star images the GPU draws, read back by transform feedback (the numpy twin is
         relviz.render.stars.star_sprites)."""
         if not view.scene.sky.stars:
             return star_module.StarSprites.empty()
-        if precise_star_images(view.scene):
+        precise = choose_precision(view, width, height).stars
+        if precise:
             return star_module.star_sprites(view, width, height)  # drawn as they are (_given_images_pass)
         self._upload_table(view)
         self.linear_target(width, height)[1].use()  # a bound framebuffer (none: GL_INVALID_FRAMEBUFFER_OPERATION)
@@ -371,7 +375,7 @@ class SceneRenderer:
             records.append(np.frombuffer(out.read(), dtype="f4").reshape(count, width_floats).astype(float))
             out.release()
 
-        star_pass = self._star_pass(view, width, height, varyings=STAR_CAPTURE)
+        star_pass = self._star_pass(view, width, height, False, varyings=STAR_CAPTURE)
         drawn = star_pass(capture)  # (order, the star list's vertex of each record) per draw
         kept = [np.flatnonzero(block[:, 8] > 0.5) for block in records]
         data = np.concatenate([block[k] for block, k in zip(records, kept)])
@@ -381,15 +385,16 @@ class SceneRenderer:
             order=np.concatenate([np.full(len(k), order) for (order, _), k in zip(drawn, kept)]).astype(int),
             one_plus_z=data[:, 6], amplification=data[:, 7], star=self._stars.index[vertex])
 
-    def _star_pass(self, view: View, width: int, height: int, varyings=()):
+    def _star_pass(self, view: View, width: int, height: int, precise: bool, varyings=()):
         """The star-image program with this frame's uniforms set; returns ``run(each)``, which calls
         ``each(vao, count, first)`` once per image order (u_order set) and returns the star list's
         vertices each call drew: all of them for order 0, for the higher orders only the stars their
         culling bound lets through (relviz.render.stars.order_candidates, the numpy reference's
         rule), found here and drawn through an index buffer, so that the vertex stage runs for a few
-        thousand stars instead of the whole list."""
+        thousand stars instead of the whole list. ``precise``: the images of the float64 reference
+        instead (relviz.render.precision)."""
         scene = view.scene
-        if precise_star_images(scene) and not varyings:
+        if precise and not varyings:
             return self._given_images_pass(view, width, height)
         observer = view.observer
         table = view.table
@@ -490,10 +495,12 @@ class SceneRenderer:
         put("u_observer_boost", boost)
         put("u_observer_boost_d", boost)
         put("u_effects_frame_boost", _boost_uniform(observer.effects_frame_velocity))
+        put("u_effects_frame_boost_d", _boost_uniform(observer.effects_frame_velocity))
         w = observer.velocity_in_effects_frame
         put("u_observer_velocity_in_effects", tuple(float(x) for x in w))
         put("u_observer_gamma_in_effects", float(lorentz_factor(w)))
         put("u_to_sky", tuple(view.to_sky.T.ravel()))
+        put("u_to_sky_d", tuple(float(x) for x in view.to_sky.T.ravel()))
         put("u_size", (float(width), float(height)))
         put("u_r", float(observer.r))
         if table is not None:
@@ -503,10 +510,12 @@ class SceneRenderer:
             # horizon only, where its branch exists
             edges = [float(np.pi - (b.edge if b is not None else np.pi)) for b in branches]
             put("u_edges", tuple(edges))
-            put("u_edges_sc", (np.sin(edges[0]), np.cos(edges[0]), np.sin(edges[1]), np.cos(edges[1])))
+            put("u_edges_d", tuple(edges))
             for row, b in enumerate(branches):
-                put(f"u_branch{row}", (1.0, 0.0, 1.0, 1.0) if b is None else
-                    (float(b.side), float(b.x[0]), float(b.x[1] - b.x[0]), float(abs(b.far_end - b.edge))))
+                branch = (1.0, 0.0, 1.0, 1.0) if b is None else (
+                    float(b.side), float(b.x[0]), float(b.x[1] - b.x[0]), float(abs(b.far_end - b.edge)))
+                put(f"u_branch{row}", branch)
+                put(f"u_branch{row}_d", branch)
             put("u_table_n", int(table.samples))
         self._table_texture.use(1)
         put("u_table", 1)
@@ -519,6 +528,29 @@ class SceneRenderer:
         if scene.sky.background == "milky-way":
             self._milky_way_texture().use(3)
             put("u_milky_way", 3)
+
+
+def table_texels(table) -> np.ndarray:
+    """(2, samples, 4) float32 texels of the table's rows (our sky, region III's; zeros where a row has
+    no branch): φ∞ and dφ∞/dx at the nodes, each as a float pair hi + lo whose sum is the double to
+    2⁻⁴⁸ relative (hi, slope hi, lo, slope lo): the float32 chain reads hi alone, the double one the sums."""
+    n = table.samples if table is not None else 2
+    values = np.zeros((2, n, 2))
+    if table is not None:
+        for row, origin in enumerate((SKY, OTHER_SKY)):
+            branch = table.branch(origin)
+            if branch is not None:
+                values[row] = np.column_stack([branch.phi, branch.slope])
+    hi = values.astype("f4")
+    return np.concatenate([hi, (values - hi).astype("f4")], axis=-1)
+
+
+def _centre_sky_direction(view: View) -> np.ndarray:
+    """The reference's sky direction (on the sky) of the ray through the frame's centre (n_P where it
+    comes from no sky): the anchor the shader's accuracy output is measured from."""
+    forward = view.camera_basis[:, 2]
+    rays = trace(view.observer, forward, view.scene.effects, view.scene.spacetime.extension, view.table)
+    return rays.sky_direction @ view.to_sky.T
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from relviz.physics.spacetime import aberrate
 from relviz.physics.table import EDGE_DISTANCE, LINEAR_SCALE, DeflectionTable, edge_variable
 from relviz.render.context import NoOpenGLError, standalone_context
 from relviz.render.glsl import GLSLProfile, shader_library, shader_source
+from relviz.render.passes import table_texels
 from relviz.resources import resource_path
 
 HARNESS = """
@@ -124,12 +125,66 @@ def test_ray_origin(gpu, r):
 
 
 def branch_texture(ctx, table, row):
-    """The renderer's table texture layout (texels (φ∞, dφ∞/dx), one row per branch), one row filled."""
-    data = np.zeros((2, table.samples, 2), dtype="f4")
-    data[row, :, 0], data[row, :, 1] = table.branches[row].phi, table.branches[row].slope
-    texture = ctx.texture((table.samples, 2), 2, data.tobytes(), dtype="f4")
+    """The renderer's table texture (relviz.render.passes.table_texels), one row filled."""
+    data = table_texels(table)
+    data[1 - row] = 0.0
+    texture = ctx.texture((table.samples, 2), 4, data.tobytes(), dtype="f4")
     texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
     return texture
+
+
+def as_float_triple(x):
+    """x (float64) as three float32 whose sum is x: a double through the harness's float inputs."""
+    x = np.asarray(x, dtype=float)
+    hi = x.astype("f4")
+    mid = (x - hi).astype("f4")
+    return np.stack([hi, mid, (x - hi - mid).astype("f4")], axis=-1)
+
+
+DOUBLE_ERROR = "result = vec4(float({call} - (double(b.x) + double(b.y) + double(b.z))), 0.0, 0.0, 0.0);"
+
+
+def double_errors(gpu, call, inputs, expected, defines="", table=None):
+    """{call} (a double expression of a, b) evaluated in GLSL less `expected` (float64), in double."""
+    if not GLSLProfile.of(gpu).fp64:
+        pytest.skip("this OpenGL has no double precision")
+    return evaluate(gpu, DOUBLE_ERROR.format(call=call), inputs, as_float_triple(expected), table, defines=defines)[:, 0]
+
+
+def test_double_atan2_log_sin_cos_are_numpys(gpu):
+    """The deep zooms' transcendental functions in double (physics.glsl: atan2_d, log_d, sin_cos_d)
+    within a few units in the last place of numpy's: the hole's direction from (y, x) down to
+    y/x = 1e-15 and both signs, ε from the table's 1e-12 edge to π, φ∞ to order-9 images (30 rad)."""
+    rng = np.random.default_rng(11)
+    y = (10 ** rng.uniform(-15, 0.5, 512) * rng.choice([-1, 1], 512)).astype("f4").astype(float)
+    x = (rng.uniform(-1.5, 1.5, 512)).astype("f4").astype(float)
+    expected = np.arctan2(y, x)
+    error = double_errors(gpu, "atan2_d(double(a.x), double(a.y))", np.column_stack([y, x]), expected)
+    assert np.all(np.abs(error) <= 4 * np.spacing(np.abs(expected)))
+    eps = (10 ** rng.uniform(-13, 0.5, 512)).astype("f4").astype(float)
+    error = double_errors(gpu, "log_d(double(a.x))", eps[:, None], np.log(eps))
+    assert np.all(np.abs(error) <= 4 * np.spacing(np.abs(np.log(eps))) + 4 * np.spacing(1.0))
+    phi = rng.uniform(-1.0, 30.0, 512).astype("f4").astype(float)
+    for component, twin in ((0, np.sin), (1, np.cos)):
+        error = double_errors(gpu, f"sin_cos_d(double(a.x))[{component}]", phi[:, None], twin(phi))
+        assert np.all(np.abs(error) <= 4 * np.spacing(1.0))
+
+
+@pytest.mark.parametrize("r", [30.0, 3.0 + 1e-6, 1.0])
+def test_double_branch_azimuth_is_the_tables_interpolant(gpu, r):
+    """branch_azimuth_d (the deep zooms' φ∞) against Branch.hermite in float64 at ε from 1e-12 to the
+    branch's width: within 1e-13 rad (the texels' float pairs carry φ∞ to 2⁻⁴⁸ relative)."""
+    table = DeflectionTable.build(r)
+    for row, branch in enumerate(table.branches):
+        texture = branch_texture(gpu, table, row)
+        eps = (10 ** np.random.default_rng(row).uniform(-12, np.log10(branch.width), 256)).astype("f4").astype(float)
+        values = (branch.side, branch.x[0], branch.x[1] - branch.x[0], abs(branch.far_end - branch.edge))
+        dvec4 = "dvec4(" + ", ".join(f"{float(v)!r}lf" for v in values) + ")"
+        call = (f"branch_azimuth_d(u_table, {row}, double(a.x) * {float(branch.side)!r}lf, {dvec4}, "
+                f"{table.samples}, slope)")
+        phi = branch.hermite(edge_variable(eps))[0]
+        error = double_errors(gpu, call, eps[:, None], phi, defines="float slope;\n", table=texture)
+        assert np.all(np.abs(error) < 1e-13)
 
 
 @pytest.mark.parametrize("r", [30.0, 1.0])

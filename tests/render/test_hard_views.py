@@ -10,8 +10,7 @@ import pytest
 
 from relviz.bench import HARD_VIEWS, angle_between, hard_view, sky_change_per_pixel, trace_pixels
 from relviz.physics.rays import OTHER_SKY, SKY
-from relviz.render.precision import precise_directions
-from relviz.scene import Scene
+from relviz.render.precision import choose_precision
 
 W, H = 64, 48
 
@@ -39,5 +38,5 @@ def test_gl_matches_the_numpy_reference_on_hard_views(make_renderer, name):
 
 def test_the_boosted_view_is_traced_in_double_precision():
     """At γ ≈ 1400 (static at r = 2 + 1e-6) the float32 chain errs by ~εγ ≈ 1 px at fov 1°: double."""
-    assert precise_directions(Scene.from_dict(HARD_VIEWS["static r = 2 + 1e-6 away, fov 1°"]))
-    assert not precise_directions(Scene.from_dict(HARD_VIEWS["free fall r = 1.5 sideways"]))
+    assert choose_precision(hard_view("static r = 2 + 1e-6 away, fov 1°"), 800, 600).sky
+    assert not choose_precision(hard_view("free fall r = 1.5 sideways"), 800, 600).sky

@@ -7,13 +7,9 @@ import numpy as np
 import pytest
 
 from relviz.physics.spacetime import aberrate
-from relviz.render.precision import (
-    FLOAT32_ROUNDOFF,
-    float32_error_px,
-    precise_directions,
-    precise_star_images,
-)
+from relviz.render.precision import FLOAT32_ROUNDOFF, choose_precision, float32_error_px
 from relviz.scene import Scene
+from relviz.view import View
 
 F32 = np.float32
 
@@ -49,8 +45,8 @@ def test_float32_error_estimate_against_the_float32_chain(gamma):
 def test_float32_error_in_pixels_scales_with_the_field():
     """e₃₂ = (ε γ + 4e-6 D_max) width/fov: γ ≈ 1414 looking ahead at fov 1° and 800 px ≈ 4 px; an
     unboosted 90° view ≈ 2e-3 px; and the docs' float32 fallback table: 0.11 px at 0.9° on 400 px."""
-    assert float32_error_px(1414.2, 0.0, 1.0) == pytest.approx(FLOAT32_ROUNDOFF * 1414.2 * 800 / np.radians(1.0))
-    assert float32_error_px(1.0, 1.0, 90.0) < 3e-3
+    assert float32_error_px(1414.2, 0.0, 1.0, 800) == pytest.approx(FLOAT32_ROUNDOFF * 1414.2 * 800 / np.radians(1.0))
+    assert float32_error_px(1.0, 1.0, 90.0, 800) < 3e-3
     assert float32_error_px(1.0, 1.0, 0.9, width=400) == pytest.approx(0.11, rel=0.1)
 
 
@@ -63,9 +59,17 @@ def test_float32_error_in_pixels_scales_with_the_field():
     ({"motion": "free-fall", "r": 20.0}, {"look": "hole", "fov": 0.5}, True, True),  # a zoom
 ])
 def test_precision_of_views(observer, camera, sky, stars):
-    scene = Scene.from_dict({"observer": observer, "camera": camera})
-    assert precise_directions(scene) == sky
-    assert precise_star_images(scene) == stars
+    precision = choose_precision(View.from_scene(Scene.from_dict({"observer": observer, "camera": camera})), 800, 600)
+    assert (precision.sky, precision.stars) == (sky, stars)
+
+
+def test_the_rule_budgets_for_the_width_rendered():
+    """e₃₂ grows with the width: a free-fall view at 5° is float32 in an 800-px window (0.037 px) and
+    double in a 3840-px figure (0.18 px), and its aspect sets where D_max is sampled."""
+    view = View.from_scene(Scene.from_dict({"observer": {"motion": "free-fall", "r": 20.0}, "camera": {"fov": 5.0}}))
+    assert not choose_precision(view, 800, 600).sky
+    assert choose_precision(view, 3840, 2160).sky
+    assert float32_error_px(1.0, 1.0, 5.0, 3840) == pytest.approx(4.8 * float32_error_px(1.0, 1.0, 5.0, 800))
 
 
 def test_a_forced_precision_overrides_the_estimate_in_the_sky_program():
@@ -74,9 +78,9 @@ def test_a_forced_precision_overrides_the_estimate_in_the_sky_program():
 
     deep = Scene.from_dict({"observer": {"motion": "static", "r": 2.0 + 1e-6}, "camera": {"look": "away", "fov": 1.0}})
     wide = Scene.from_dict({"observer": {"motion": "static", "r": 10.0}, "camera": {"fov": 90.0}})
-    assert precise_directions(deep) and not precise_directions(wide)
-    for scene, chosen in ((deep, True), (wide, False)):
-        assert ("PRECISE_DIRECTIONS" in sky_defines(scene)) == chosen
+    assert choose_precision(View.from_scene(deep), 800, 600).sky
+    assert not choose_precision(View.from_scene(wide), 800, 600).sky
+    for scene in (deep, wide):
         assert "PRECISE_DIRECTIONS" not in sky_defines(scene, precise=False)
         assert "PRECISE_DIRECTIONS" in sky_defines(scene, precise=True)
         assert "PRECISE_DIRECTIONS" not in sky_defines(scene, fp64=False, precise=True)  # no doubles to use
