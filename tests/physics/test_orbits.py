@@ -540,8 +540,14 @@ def test_orbits_that_climb_far_before_they_fall_reach_r_min():
     assert plunge.tau_max == pytest.approx((1e8**1.5 - R_MIN**1.5) / (1.5 * math.sqrt(2)), rel=1e-9)
     capture = GeodesicOrbit(1.0, 3.9, 1e5)
     assert capture.tau_max == pytest.approx(proper_time_between(1.0, 3.9, R_MIN, 1e5), rel=1e-9)
-    # τ ≈ 1.5e7 is a double with ulp 1.9e-9 M, and the last 1e-9 M of the plunge spans r ≈ 1.01 R_MIN … R_MIN
-    assert capture.state(capture.tau_max).r == pytest.approx(R_MIN, rel=2e-2)
+    # r(τ_max) is conditioned by τ_max's own resolution: the event's root (scipy's brentq stops within
+    # 2ε τ, half its rtol = 4ε) plus the rounding of τ ≈ 1.5e7 (ulp 1.9e-9 M). At r ~ R_MIN this orbit
+    # falls at dr/dτ ≈ √(2L²/r³) ≈ 1.7e5, so that Δτ spans radii from ~0 to r_far below, ∫ dτ = Δτ
+    # away from R_MIN (about 2 R_MIN; one ulp alone spans R_MIN … 1.27 R_MIN)
+    resolution = 2 * np.finfo(float).eps * capture.tau_max + math.ulp(capture.tau_max)
+    r_far = brentq(lambda r: proper_time_between(1.0, 3.9, R_MIN, r) - resolution, R_MIN, 1.0)
+    assert r_far == pytest.approx((R_MIN**2.5 + 2.5 * math.sqrt(2) * 3.9 * resolution) ** 0.4, rel=1e-2)
+    assert 0.0 < capture.state(capture.tau_max).r <= r_far
 
 
 def test_unbound_orbits_far_out_in_time():
