@@ -282,7 +282,7 @@ class SceneRenderer:
         precision = choose_precision(view, width, height)
         start, cpu_start = time.perf_counter(), time.thread_time()
         if scene.sky.stars or not black:
-            view.table  # built (and cached) on first use, so that table_ms is the per-frame table cost
+            _ = view.table  # built (and cached) on first use, so that table_ms is the per-frame table cost
             self._upload_table(view)
         table_done = time.perf_counter()
         sky = None if black else self._sky_program(scene, precision.sky, **({"LINEAR_OUTPUT": True} if padded else {}))

@@ -7,14 +7,16 @@ its offsets to the edges, shaders/sky.glsl) has two float32 errors:
 - the aberration's coefficient c = (γ − 1)(n·v̂) − γv, a difference of terms of size γ, rounds by
   ~εγ (ε = 2⁻²⁴); the unnormalised n + c v̂ has length D = γ(1 − v·n) = ω_P/ω_obs, so n_P errs by
   εγ/D, and since the aberration stretches the observer's angles by 1/D, the error on the screen is
-  ≈ εγ whatever the direction (tests/render/test_precision.py: within a factor 3 for γ = 1.5–10⁵);
+  ≈ εγ whatever the direction: at most ABERRATION_ERROR γ = 2εγ (tests/render/test_precision.py:
+  0.5–2 εγ for γ = 1.5–10⁵ in float32 arithmetic; 1.3 εγ on llvmpipe at γ = 125,
+  tests/render/test_every_pixel.py);
 - the look angle in P itself, LOOK_ANGLE_ERROR ≈ 4·10⁻⁶ rad on llvmpipe (its float32 atan, measured
   in docs/bench.md's float32 fallback table), seen on the screen times D.
 
 In pixels of a view `fov` wide and `width` pixels across (the width actually rendered: a 3840-px
 figure has 4.8 times the error of an 800-px window), D_max the largest D over the view:
 
-.. math:: e_{32} ≈ (ε γ + 4·10^{-6} D_{max}) \, \mathrm{width} / \mathrm{fov}.
+.. math:: e_{32} = (2 ε γ + 4·10^{-6} D_{max}) \, \mathrm{width} / \mathrm{fov}.
 
 The rest of the float32 chain — φ∞ from the table, the sky direction cos φ∞ e_r + sin φ∞ t̂ — errs
 by a few ε on the sky, which the sky's stretch dφ∞/dψ ≥ 1 does not enlarge on the screen, so the
@@ -39,14 +41,15 @@ from relviz.physics.spacetime import aberrate
 from relviz.view import View
 
 FLOAT32_ROUNDOFF = 2.0**-24
+ABERRATION_ERROR = 2.0 * FLOAT32_ROUNDOFF  # rad per unit γ: the float32 aberration's largest error (see the module)
 LOOK_ANGLE_ERROR = 4e-6  # rad: float32 look angle and edge offsets on llvmpipe (docs/bench.md)
 TOLERANCE_PX = 0.05  # the GL–numpy position budget (tests/render/test_every_pixel.py)
 FOV_DEG = 1.0  # narrower views are traced in double whatever the estimate
 
 
 def float32_error_px(gamma: float, doppler_max: float, fov_deg: float, width: int) -> float:
-    """Expected float32 position error (pixels) of the shader's direction chain (see the module)."""
-    return (FLOAT32_ROUNDOFF * gamma + LOOK_ANGLE_ERROR * doppler_max) * width / np.radians(fov_deg)
+    """Bound on the float32 position error (pixels) of the shader's direction chain (see the module)."""
+    return (ABERRATION_ERROR * gamma + LOOK_ANGLE_ERROR * doppler_max) * width / np.radians(fov_deg)
 
 
 def view_doppler_range(view: View, width: int, height: int) -> float:

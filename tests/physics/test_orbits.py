@@ -615,7 +615,8 @@ def test_proper_time_span_of_each_kind_of_motion():
     assert low == pytest.approx(-((FAR_FACTOR * 10.0) ** 1.5 - 10.0 ** 1.5) / (1.5 * math.sqrt(2.0)), rel=1e-10)
     assert high == fall.tau_max
     kepler = 2 * math.pi * 8.0 ** 1.5
-    assert proper_time_span(CircularOrbit(8.0)) == pytest.approx((-BOUND_SPAN_TURNS * kepler, BOUND_SPAN_TURNS * kepler))
+    span = BOUND_SPAN_TURNS * kepler
+    assert proper_time_span(CircularOrbit(8.0)) == pytest.approx((-span, span))
     outgoing = GeodesicOrbit(1.0, 0.0, 2.5, "out")
     low, high = proper_time_span(outgoing)
     assert outgoing.tau_min < low < outgoing.tau_min + 1e-5 and high == pytest.approx(far_tau(outgoing, 25.0))

@@ -148,7 +148,8 @@ def double_errors(gpu, call, inputs, expected, defines="", table=None):
     """{call} (a double expression of a, b) evaluated in GLSL less `expected` (float64), in double."""
     if not GLSLProfile.of(gpu).fp64:
         pytest.skip("this OpenGL has no double precision")
-    return evaluate(gpu, DOUBLE_ERROR.format(call=call), inputs, as_float_triple(expected), table, defines=defines)[:, 0]
+    error = evaluate(gpu, DOUBLE_ERROR.format(call=call), inputs, as_float_triple(expected), table, defines=defines)
+    return error[:, 0]
 
 
 def test_double_atan2_log_sin_cos_are_numpys(gpu):
@@ -219,7 +220,8 @@ def test_blackbody_rgb(gpu):
     rgba[:, :3] = table.rgb
     texture = gpu.texture((len(rgba), 1), 4, rgba.tobytes(), dtype="f4")
     temperature = 10 ** np.random.default_rng(4).uniform(0.5, 10.0, 256)  # beyond 1e9 K: the T⁻³ tail
-    out = evaluate(gpu, "result = vec4(blackbody_rgb(a.x), 0.0);", temperature[:, None], colour=(texture, (float(table.log10_t[0]), float(table.log10_t[-1]), float(len(rgba)))))
+    bounds = (float(table.log10_t[0]), float(table.log10_t[-1]), float(len(rgba)))
+    out = evaluate(gpu, "result = vec4(blackbody_rgb(a.x), 0.0);", temperature[:, None], colour=(texture, bounds))
     expected = table.rgb_at(temperature)
     assert out[:, :3] == pytest.approx(expected, rel=1e-4, abs=1e-6 * np.abs(expected).max())
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from relviz.physics.spacetime import aberrate
-from relviz.render.precision import FLOAT32_ROUNDOFF, choose_precision, float32_error_px
+from relviz.render.precision import ABERRATION_ERROR, FLOAT32_ROUNDOFF, choose_precision, float32_error_px
 from relviz.scene import Scene
 from relviz.view import View
 
@@ -26,8 +26,8 @@ def aberrate_float32(n, speed, gamma):
 @pytest.mark.parametrize("gamma", [1.5, 10.0, 100.0, 1414.0, 1e4, 1e5])
 def test_float32_error_estimate_against_the_float32_chain(gamma):
     """The largest error, as an angle in the observer's frame (the P-frame error times D, since
-    the aberration stretches the observer's angles by 1/D), lies within a factor 3 of εγ
-    (measured 0.5–2 ×): the estimate tracks γ over five decades."""
+    the aberration stretches the observer's angles by 1/D), lies under the bound ABERRATION_ERROR γ
+    = 2εγ and above εγ/3 (measured 0.5–2 ×): the bound holds, and tracks γ over five decades."""
     rng = np.random.default_rng(7)
     speed = np.sqrt((1.0 - 1.0 / gamma) * (1.0 + 1.0 / gamma))
     theta = np.geomspace(1e-3 / gamma, np.pi, 4000)
@@ -38,22 +38,23 @@ def test_float32_error_estimate_against_the_float32_chain(gamma):
     exact, doppler = aberrate(n, np.array([speed, 0.0, 0.0]))
     rounded = aberrate_float32(n, speed, gamma).astype(float)
     error = np.arctan2(np.linalg.norm(np.cross(rounded, exact), axis=-1), np.sum(rounded * exact, axis=-1))
-    estimate = FLOAT32_ROUNDOFF * gamma
-    assert estimate / 3 < np.max(error * doppler) < 3 * estimate
+    assert FLOAT32_ROUNDOFF * gamma / 3 < np.max(error * doppler) <= ABERRATION_ERROR * gamma
 
 
 def test_float32_error_in_pixels_scales_with_the_field():
-    """e₃₂ = (ε γ + 4e-6 D_max) width/fov: γ ≈ 1414 looking ahead at fov 1° and 800 px ≈ 4 px; an
+    """e₃₂ = (2ε γ + 4e-6 D_max) width/fov: γ ≈ 1414 looking ahead at fov 1° and 800 px ≈ 8 px; an
     unboosted 90° view ≈ 2e-3 px; and the docs' float32 fallback table: 0.11 px at 0.9° on 400 px."""
-    assert float32_error_px(1414.2, 0.0, 1.0, 800) == pytest.approx(FLOAT32_ROUNDOFF * 1414.2 * 800 / np.radians(1.0))
+    expected = 2 * FLOAT32_ROUNDOFF * 1414.2 * 800 / np.radians(1.0)
+    assert float32_error_px(1414.2, 0.0, 1.0, 800) == pytest.approx(expected)
     assert float32_error_px(1.0, 1.0, 90.0, 800) < 3e-3
     assert float32_error_px(1.0, 1.0, 0.9, width=400) == pytest.approx(0.11, rel=0.1)
 
 
 @pytest.mark.parametrize("observer, camera, sky, stars", [
     ({"motion": "static", "r": 2.0 + 1e-6}, {"look": "away", "fov": 1.0}, True, True),  # γ ≈ 1414: the issue's view
-    ({"motion": "static", "r": 2.0 + 1e-6}, {"look": "away", "fov": 90.0}, True, False),  # D ≈ 600 at the corners
-    ({"motion": "static", "r": 2.0001}, {"look": "away", "fov": 20.0}, False, False),  # γ ≈ 141, D ≤ 3.6
+    ({"motion": "static", "r": 2.0 + 1e-6}, {"look": "away", "fov": 90.0}, True, True),  # D ≈ 600; 2εγ alone 0.086 px
+    ({"motion": "static", "r": 2.0001}, {"look": "away", "fov": 20.0}, True, False),  # γ ≈ 141: 2εγ 0.039 px + D
+    ({"motion": "static", "r": 2.001}, {"look": "away", "fov": 20.0}, False, False),  # γ ≈ 45, D ≤ 1.3
     ({"motion": "free-fall", "r": 20.0}, {"look": "hole", "fov": 90.0}, False, False),  # the bench's view
     ({"motion": "free-fall", "r": 20.0}, {"look": "hole", "fov": 2.0}, True, False),  # 0.09 px at 800 px
     ({"motion": "free-fall", "r": 20.0}, {"look": "hole", "fov": 0.5}, True, True),  # a zoom
