@@ -73,6 +73,29 @@ vec2 quad_width(vec2 p, float square_deg) {
     return abs(dx) + abs(dy);
 }
 
+#ifdef PRECISE_DIRECTIONS
+// filtered_checker of a double sky direction (the deep zooms): p = checker_coordinates in double
+// = k + q, k the nearest integers (the squares' corners), so that the edges at q = 0 keep their place
+// to ~1e-16 rad (p itself in float32, ulp 4e-6 squares at p ≈ 36, moves them by pixels, and its
+// footprint and filter lose everything to rounding). Where the footprint w is under a quarter square
+// the box filter of the square wave about the edge at q = 0 is exactly (−1)^k clamp(2q/w, −1, 1) per
+// axis, w from q's derivatives (its jumps at the half squares unwrapped); wider, filtered_checker's.
+float checker_coverage_d(dvec3 d, double square_deg, out double latitude_deg) {
+    const double DEGREES = 180.0lf / PI_D;
+    latitude_deg = DEGREES * atan2_d(d.z, length(d.xy));
+    dvec2 p = dvec2(DEGREES * atan2_d(d.y, d.x), latitude_deg) / square_deg;
+    dvec2 k = floor(p + 0.5lf);
+    vec2 q = vec2(p - k), dx = DFDX(q), dy = DFDY(q);
+    vec2 fine = abs(dx - round(dx)) + abs(dy - round(dy));
+    vec2 wide = max(quad_width(vec2(p), float(square_deg)), vec2(1e-6)), pf = vec2(p), h = 0.5 * wide;
+    vec2 filtered = 2.0 * (abs(fract((pf - h) * 0.5) - 0.5) - abs(fract((pf + h) * 0.5) - 0.5)) / wide;
+    vec2 sign_k = vec2(1.0lf - 2.0lf * mod(k, 2.0lf));
+    vec2 edge = sign_k * clamp(q / (0.5 * max(fine, vec2(1e-6))), -1.0, 1.0);  // filtered_checker's floor on w
+    vec2 i = mix(filtered, edge, lessThan(wide, vec2(0.25)));
+    return 0.5 + 0.5 * i.x * i.y;
+}
+#endif
+
 vec3 pixel_direction(vec2 pixel) {
     // relviz.physics.camera.pixel_to_direction (pixel measured from the top-left corner)
     vec2 ab = vec2(pixel.x - 0.5 * u_size.x, 0.5 * u_size.y - pixel.y) * u_plane_scale;
@@ -209,12 +232,23 @@ Landing land(Ray ray) {
 }
 
 // relviz.render.numpy_renderer.background_emission: (T, I) of what the ray lands on (sky direction `world`).
+// PRECISE_DIRECTIONS: the checkerboards from the double direction world_d (checker_coverage_d).
+#ifdef PRECISE_DIRECTIONS
+vec2 emission(int origin, vec3 world, dvec3 world_d) {
+#else
 vec2 emission(int origin, vec3 world) {
+#endif
     if (origin == SKY) {
 #if defined BACKGROUND_CHECKERBOARD
+#ifdef PRECISE_DIRECTIONS
+        double latitude;
+        float intensity = 1.0 + (LIGHT_TO_DARK - 1.0) * checker_coverage_d(world_d, double(SQUARE_DEG), latitude);
+        bool cap = abs(latitude) > double(90.0 - CAP_RADIUS_DEG);  // the red polar caps
+#else
         vec2 p = checker_coordinates(world, SQUARE_DEG);
         float intensity = 1.0 + (LIGHT_TO_DARK - 1.0) * filtered_checker(p, quad_width(p, SQUARE_DEG));
         bool cap = abs(p.y * SQUARE_DEG) > 90.0 - CAP_RADIUS_DEG;  // the red polar caps
+#endif
         return cap ? vec2(CAP_TEMPERATURE, u_cap_intensity) : vec2(u_sky_temperature, intensity);
 #elif defined BACKGROUND_UNIFORM
         return vec2(u_sky_temperature, 1.0);
@@ -227,9 +261,14 @@ vec2 emission(int origin, vec3 world) {
         return textureGrad(u_milky_way, uv, du, dv).xy;
 #endif
     } else if (origin == OTHER_SKY) {
+#ifdef PRECISE_DIRECTIONS
+        double latitude;
+        float coverage = checker_coverage_d(world_d, double(OTHER_SQUARE_DEG), latitude);
+#else
         vec2 p = checker_coordinates(world, OTHER_SQUARE_DEG);
-        return vec2(OTHER_TEMPERATURE,
-                    1.0 + (LIGHT_TO_DARK - 1.0) * filtered_checker(p, quad_width(p, OTHER_SQUARE_DEG)));
+        float coverage = filtered_checker(p, quad_width(p, OTHER_SQUARE_DEG));
+#endif
+        return vec2(OTHER_TEMPERATURE, 1.0 + (LIGHT_TO_DARK - 1.0) * coverage);
     } else if (origin == WHITE_HOLE) {
         // relviz.render.sky_style.SkyStyle.white_hole_intensity: a black body, radiance ∝ T⁴
         return vec2(u_white_hole_temperature, LIGHT_TO_DARK * pow(u_white_hole_temperature / u_sky_temperature, 4.0));
@@ -287,7 +326,11 @@ vec4 sky_offset(vec2 pixel) {
 vec3 sample_radiance(vec2 pixel) {
     Ray ray = trace_ray(pixel);
     Landing hit = land(ray);
+#ifdef PRECISE_DIRECTIONS
+    return observed_light(ray, hit, emission(hit.origin, u_to_sky * hit.sky, u_to_sky_d * hit.sky_d));
+#else
     return observed_light(ray, hit, emission(hit.origin, u_to_sky * hit.sky));
+#endif
 }
 
 void main() {

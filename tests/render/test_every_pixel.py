@@ -88,7 +88,8 @@ def test_every_pixel_of_the_sweep_is_the_references(make_renderer, observer):
 def gl_and_numpy_images(make_renderer, tables, width, height):
     view = View.from_scene(Scene.from_dict({**tables, "render": {"supersample": 1}}))
     gl = make_renderer(width, height).render_view(view).astype(int)
-    return view, np.abs(gl - render_image(view, width, height).astype(int)).max(axis=-1)
+    reference = render_image(view, width, height).astype(int)
+    return view, np.abs(gl - reference).max(axis=-1), reference
 
 
 @pytest.mark.parametrize("tables", [
@@ -103,6 +104,47 @@ def test_the_double_path_draws_the_numpy_image(make_renderer, tables):
     """800 px across (where the rule picks double), a strip 40 px high: every pixel within 3 levels of
     the numpy renderer's (float64) image (measured: 1; the old chain: 74 on every pixel of the first,
     > 20 on 8 % of the second)."""
-    view, diff = gl_and_numpy_images(make_renderer, tables, 800, 40)
+    view, diff, _ = gl_and_numpy_images(make_renderer, tables, 800, 40)
     assert choose_precision(view, 800, 40).sky
+    assert diff.max() <= 3
+
+
+def _centre_lon_lat(tables, width, height):
+    view = View.from_scene(Scene.from_dict(tables))
+    d = trace_pixels(view, np.array([width / 2]), np.array([height / 2]), width, height, view.table).sky_direction
+    d = (d @ view.to_sky.T)[0]
+    return np.degrees([np.arctan2(d[1], d[0]), np.arcsin(d[2])])
+
+
+def aimed_at(tables, lon_lat, width, height):
+    """The scene turned (yaw, pitch) so that the frame's centre sees sky longitude and latitude lon_lat (deg)."""
+    camera = dict(tables["camera"])
+
+    def centre(yaw, pitch):
+        return _centre_lon_lat({**tables, "camera": {**camera, "yaw": yaw, "pitch": pitch}}, width, height)
+
+    angles = np.array([camera.get("yaw", 0.0), camera.get("pitch", 0.0)])
+    for _ in range(8):  # Newton's method, the Jacobian from steps of 1e-6°
+        here = centre(*angles)
+        jacobian = np.column_stack([(centre(*(angles + step)) - here) / 1e-6 for step in np.eye(2) * 1e-6])
+        angles = angles - np.linalg.solve(jacobian, here - np.asarray(lon_lat))
+    return {**tables, "camera": {**camera, "yaw": float(angles[0]), "pitch": float(angles[1])}}
+
+
+@pytest.mark.parametrize("fov", [0.01, 0.001])
+@pytest.mark.parametrize("observer", [{"motion": "static", "r": 30.0}, {"motion": "free-fall", "r": 1000.0}],
+                         ids=["static r=30", "free fall r=1000"])
+def test_deep_zooms_draw_the_checkers_edges_where_the_numpy_image_has_them(make_renderer, observer, fov):
+    """A corner of the checkerboard (lon 5°, lat 10°) in a 0.01° and a 0.001° view, looking away
+    (800 × 40 px: 2e-7 and 2e-8 rad a pixel): the double path's pattern from the double sky direction
+    (sky.glsl checker_coverage_d) within 3 levels of the numpy image on every pixel. Its float32
+    longitude (ulp 4e-6 squares) put the edges pixels off and made the filter's footprint noise
+    (up to 106 levels on 70 % of the pixels)."""
+    width, height = 800, 40
+    tables = aimed_at({"observer": observer, "camera": {"look": "away", "yaw": 5.0, "pitch": 10.0, "fov": fov}},
+                      (5.0, 10.0 + fov / 100), width, height)
+    view, diff, reference = gl_and_numpy_images(make_renderer, tables, width, height)
+    assert choose_precision(view, width, height).sky
+    light = reference.max(axis=-1) > reference.max() - 10
+    assert 0.1 < light.mean() < 0.9  # both squares' colours in the frame: the corner is there
     assert diff.max() <= 3
