@@ -60,11 +60,12 @@ class View:
         trajectory = scene.trajectory()
         flat = scene.spacetime.mass == 0
         if trajectory is None:
-            state, velocity, r, phase = None, np.zeros(3), scene.observer.r, 0.0
+            state, velocity, gamma, r, phase = None, np.zeros(3), 1.0, scene.observer.r, 0.0
         else:
             state = trajectory.state(scene.observer.tau)  # the scene checked τ against the orbit
             velocity, r, phase = state.velocity_in_reference_frame(), state.r, state.phi
-        observer = LocalObserver(r=r, velocity=velocity, mass=0.0 if flat else 1.0)
+            gamma = state.gamma_relative_to_reference()  # 1 − |v| from r, not from v's rounding
+        observer = LocalObserver(r=r, velocity=velocity, mass=0.0 if flat else 1.0, gamma=gamma)
         o = scene.observer
         to_sky = local_to_sky(o.longitude, o.latitude, o.heading, phase)
         motion = _motion_direction(observer, state)

@@ -57,6 +57,7 @@ class LocalObserver:
     r: float
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
     mass: float = 1.0
+    gamma: float | None = None  # v's Lorentz factor where known better than from v (orbits.ObserverState)
 
     def __post_init__(self):
         if not (np.isfinite(self.r) and self.r > 0):
@@ -65,6 +66,12 @@ class LocalObserver:
         if v.shape != (3,) or not np.all(np.isfinite(v)) or np.dot(v, v) >= 1.0:
             raise ValueError(f"velocity: must be a finite 3-vector of speed < 1 (got {self.velocity})")
         object.__setattr__(self, "velocity", v)
+        from_v = float(lorentz_factor(v))
+        if self.gamma is None:
+            object.__setattr__(self, "gamma", from_v)
+        elif not (np.isfinite(self.gamma) and abs(from_v / self.gamma - 1.0) <= 1e-12 * (1.0 + from_v**2)):
+            # 1 − |v| from v's rounded components errs by ~εγ² relative, γ with it
+            raise ValueError(f"gamma: must be the Lorentz factor of velocity, {from_v} (got {self.gamma})")
 
     @property
     def flat(self) -> bool:
@@ -155,7 +162,7 @@ def trace(observer: LocalObserver, directions, effects=None, extension: str = "c
     n_obs = np.asarray(directions, dtype=float)
     u_e = observer.effects_frame_velocity
     if on["aberration"]:
-        n_p, omega_p_over_obs = aberrate(n_obs, observer.velocity)
+        n_p, omega_p_over_obs = aberrate(n_obs, observer.velocity, observer.gamma)
         n_e, omega_e_over_p = aberrate(n_p, -u_e)  # E moves at u_E in P, so P at −u_E in E
         kin = omega_e_over_p * omega_p_over_obs
         solid_angle_kin = kin * kin  # dΩ_obs/dΩ_E = (ω_E/ω_obs)²

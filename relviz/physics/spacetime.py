@@ -29,21 +29,28 @@ def lorentz_factor(v) -> np.ndarray:
     return 1.0 / np.sqrt(1.0 - np.sum(v * v, axis=-1))
 
 
-def aberrate(n, v):
+def aberrate(n, v, gamma=None):
     """Directions and frequencies from a moving observer's frame to the frame it moves in.
 
     An observer moving with velocity v (|v| < 1) relative to frame F sees light arrive from unit
     directions n. Returns (n_F, ω_F/ω_obs): the same photons' directions in F and the ratio of their
     frequencies, ω_F/ω_obs = γ (1 − v·n) (paper eqs. 61–62 with the roles of the frames swapped;
     ω_F/ω_obs < 1 ahead: blueshift). Written so that γ up to 10^6 keeps full precision:
-    1 − v·n = (1 − |v|) + |v| |n − v̂|²/2 and 1 − |v| = 1/(γ²(1 + |v|)).
+    1 − v·n = (1 − |v|) + |v| |n − v̂|²/2 and 1 − |v| = 1/(γ²(1 + |v|)); and n_F ∝ γ(n·v̂ − |v|) v̂ + n_⊥
+    from d = n ∓ v̂ (the nearer of ±v̂, Sterbenz-exact): n_⊥ = d ± |d|²/2 v̂ and, ahead,
+    n·v̂ − |v| = (1 − |v|) − |d|²/2, so that directions within ~1/γ of the motion, which the boost
+    spreads over the sky, keep the precision that the rounding of v allows (issue 23 item 5: the
+    coefficient (γ − 1)(n·v̂) − γ|v| of n + c v̂ lost 8 times that at γ ≈ 3700). ``gamma``: v's
+    Lorentz factor where it is known more precisely than from the rounded v (an orbit's γ from r:
+    1 − |v| from the components alone errs by ~εγ² relative), else computed from v.
     """
     n = np.asarray(n, dtype=float)
     v = np.asarray(v, dtype=float)
     speed = np.sqrt(_dot(v, v))
     if np.any(speed >= 1.0):
         raise ValueError(f"v: speed must be < 1 (got {np.max(speed)})")
-    gamma = 1.0 / np.sqrt((1.0 - speed) * (1.0 + speed))
+    if gamma is None:
+        gamma = 1.0 / np.sqrt((1.0 - speed) * (1.0 + speed))
     with np.errstate(invalid="ignore", divide="ignore"):
         v_hat = np.where(speed[..., None] > 0, v / np.where(speed > 0, speed, 1.0)[..., None], 0.0)
     along = _dot(n, v_hat)
@@ -51,7 +58,12 @@ def aberrate(n, v):
     d = n - v_hat
     one_minus_vn = one_minus_speed + speed * 0.5 * _dot(d, d)
     doppler = gamma * one_minus_vn
-    n_f = n + ((gamma - 1.0) * along - gamma * speed)[..., None] * v_hat
+    ahead = along >= 0.0
+    d = np.where(ahead[..., None], d, n + v_hat)
+    half_dd = 0.5 * _dot(d, d)
+    across = d + np.where(ahead, half_dd, -half_dd)[..., None] * v_hat
+    parallel = gamma * np.where(ahead, one_minus_speed - half_dd, along - speed)
+    n_f = across + parallel[..., None] * v_hat
     n_f /= np.sqrt(_dot(n_f, n_f))[..., None]
     return n_f, doppler
 

@@ -171,3 +171,60 @@ def test_probe_at_the_far_critical_ray():
     assert result["phi_inf_deg"] == pytest.approx(np.degrees(mp_azimuth(6.0, np.radians(result["look_reference_deg"]))),
                                                   abs=1e-9)
     assert 0 < result["amplification"] < 1
+
+
+def test_psi_p_at_gamma_3700_is_as_precise_as_the_rounding_of_v_allows():
+    """Issue 23 item 5: the circular orbit at r = 3 + 2.2e-7 (γ ≈ 3700 relative to the free-fall
+    frame P), rays from within 1e-7 rad of the motion to straight behind. The boost spreads the
+    directions within ~1/γ of the motion, where the silhouette's edges are seen, over P's sky, so ψ_P
+    there is conditioned by v's rounding: by the change of ψ_P when a component of the exact v moves
+    by half its ulp (cond). ψ_P from View (γ from r, aberrate's n_⊥ and n·v̂ − |v| from n − v̂)
+    against 50 digits of the exact orbit: within 4 cond on every ray, and the typical ray 100 times
+    better (1 − |v| from r, not from v's components: measured 2.8 and 0.0014 cond; the old chain
+    7.8 and 1.2)."""
+    import mpmath as mp
+
+    from relviz.physics.spacetime import aberrate
+    from relviz.scene import Scene
+    from relviz.view import View
+
+    mp.mp.dps = 50
+    r = 3.0 + 2.2e-7
+    observer = View.from_scene(Scene.from_dict({"observer": {"motion": "circular", "r": r}})).observer
+    v = observer.velocity
+    exact_r = mp.mpf(r)
+    energy, a = (exact_r - 2) / mp.sqrt(exact_r * (exact_r - 3)), 1 - 2 / exact_r
+    gamma = energy / a  # u^r = 0: γ = E/A and v = (s E/A, L/r, 0)/γ
+    exact_v = [mp.sqrt(2 / exact_r) * energy / a / gamma, exact_r / mp.sqrt(exact_r - 3) / exact_r / gamma, mp.mpf(0)]
+    assert float(gamma) == pytest.approx(3692.7, rel=1e-4)
+
+    def psi_p(n, v):
+        n = [mp.mpf(float(x)) for x in n]
+        n_length, speed = mp.sqrt(sum(x * x for x in n)), mp.sqrt(sum(x * x for x in v))
+        n, v_hat = [x / n_length for x in n], [x / speed for x in v]
+        g, along = 1 / mp.sqrt(1 - speed * speed), sum(x * y for x, y in zip(n, v_hat))
+        m = [x + ((g - 1) * along - g * speed) * y for x, y in zip(n, v_hat)]
+        return mp.atan2(mp.sqrt(m[1] ** 2 + m[2] ** 2), m[0])
+
+    rng = np.random.default_rng(5)
+    theta = np.geomspace(1e-7, np.pi, 120)
+    around = rng.uniform(0.0, 2.0 * np.pi, theta.size)
+    v_hat = v / np.linalg.norm(v)
+    e1 = np.cross(v_hat, [0.0, 0.0, 1.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(v_hat, e1)
+    n = (np.cos(theta)[:, None] * v_hat + (np.sin(theta) * np.cos(around))[:, None] * e1
+         + (np.sin(theta) * np.sin(around))[:, None] * e2)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    n_p = aberrate(n, v, observer.gamma)[0]
+    psi = np.arctan2(np.linalg.norm(n_p[:, 1:], axis=-1), n_p[:, 0])
+    assert np.array_equal(psi, trace(observer, n).psi)  # what the renderer's reference traces
+    ratios = []
+    for ray, value in zip(n, psi):
+        exact = psi_p(ray, exact_v)
+        cond = max(abs(float(psi_p(ray, [x + sign * mp.mpf(float(np.spacing(float(x)))) / 2 if k == i else x
+                                          for k, x in enumerate(exact_v)]) - exact))
+                   for i in range(2) for sign in (1, -1))
+        ratios.append(abs(float(value - exact)) / max(cond, float(np.spacing(float(exact)))))
+    assert max(ratios) < 4.0
+    assert np.median(ratios) < 0.01
