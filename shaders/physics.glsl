@@ -7,15 +7,20 @@
 #include "constants.glsl"
 
 // relviz.physics.spacetime.aberrate: direction in the frame the observer moves in (velocity
-// v_hat·speed), and ω_F/ω_obs = γ (1 − v·n), with 1 − |v| passed exactly from double precision.
-// Defined for float and (deep zooms, PRECISE_DIRECTIONS) double: it needs no transcendental function.
+// v_hat·speed), and ω_F/ω_obs = γ (1 − v·n), with 1 − |v| passed exactly from double precision;
+// n_F ∝ γ(n·v̂ − |v|) v̂ + n_⊥ from d = n ∓ v̂ as there. Defined for float and (PRECISE_DIRECTIONS)
+// double: it needs no transcendental function.
 #define DEFINE_ABERRATE(REAL, VEC)                                                                   \
 VEC aberrate(VEC n, VEC v_hat, REAL speed, REAL gamma, REAL one_minus_speed, out REAL doppler) {     \
     REAL along = dot(n, v_hat);                                                                     \
     VEC d = n - v_hat;                                                                              \
     REAL one_minus_vn = one_minus_speed + speed * REAL(0.5) * dot(d, d);                            \
     doppler = gamma * one_minus_vn;                                                                 \
-    return normalize(n + ((gamma - REAL(1.0)) * along - gamma * speed) * v_hat);                    \
+    bool ahead = along >= REAL(0.0);                                                                \
+    if (!ahead) d = n + v_hat;                                                                      \
+    REAL half_dd = REAL(0.5) * dot(d, d);                                                           \
+    VEC across = d + (ahead ? half_dd : -half_dd) * v_hat;                                          \
+    return normalize(across + gamma * (ahead ? one_minus_speed - half_dd : along - speed) * v_hat); \
 }
 DEFINE_ABERRATE(float, vec3)
 #ifdef HAS_FP64  // GL 4.0 or ARB_gpu_shader_fp64 (GLSLProfile in relviz/render/gl.py)

@@ -2,8 +2,9 @@
 
 Directions are unit 3-vectors pointing to where light seems to come from. A camera basis is a 3×3
 matrix whose columns are the screen's right, up and forward directions, expressed in the observer's
-local axes (e_r, e_t, e_n) of docs/physics.md (right = forward × up, so its determinant is −1). Pixel coordinates are continuous: (0, 0) is the top-left
-corner of the image, pixel (i, j) has its centre at (i + ½, j + ½); pixels are square.
+local axes (e_r, e_t, e_n) of docs/physics.md (right = forward × up, so its determinant is −1).
+Pixel coordinates are continuous: (0, 0) is the top-left corner of the image, pixel (i, j) has
+its centre at (i + ½, j + ½); pixels are square.
 """
 
 from __future__ import annotations

@@ -158,8 +158,9 @@ def _phi_three_real_roots(u_obs, deficit, kr, ang, beta27):
     Byrd & Friedman 233.00: ∫_{e1}^{u} = √(2/(e3 − e1)) F(φ|m), sin²φ = (u − e1)/(e2 − e1),
     m = (e2 − e1)/(e3 − e1). Trigonometric roots e_k = 1/6 + cos(θ0 − 2πk/3)/3 with
     θ0 = (2/3) arcsin√(27β) = π/3 − 2w/3, w = arcsin√(1 − 27β): θ0 from ``beta27`` = 27β keeps
-    precision far from the hole, w from ``deficit`` = 1 − 27β > 0 near b = 3√3. The observer's distance to the periastron root comes from
-    G(u_obs) = (k^r/L)², so rays near their periastron keep full precision. A ray through the
+    precision far from the hole, w from ``deficit`` = 1 − 27β > 0 near b = 3√3. The observer's
+    distance to the periastron root comes from G(u_obs) = (k^r/L)², so rays near their periastron
+    keep full precision. A ray through the
     periastron e2 (k^r > 0) sweeps 2∫_0^{e2} − ∫_0^{u_obs}.
     """
     far = beta27 < 0.5  # each form where it is precise (27β and 1 − 27β are rounded independently)

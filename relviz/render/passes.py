@@ -485,7 +485,7 @@ class SceneRenderer:
         observer = view.observer
         table = view.table
         plane_scale = _plane_scale(scene.camera.fov, scene.camera.projection) / (width / 2.0)
-        direction, boost = _unit_or_zero(observer.velocity), _boost_uniform(observer.velocity)
+        direction, boost = _unit_or_zero(observer.velocity), _boost_uniform(observer.velocity, observer.gamma)
         put("u_camera", tuple(view.camera_basis.T.ravel()))  # GLSL mat3 is column-major
         put("u_camera_d", tuple(float(x) for x in view.camera_basis.T.ravel()))
         put("u_plane_scale", plane_scale)
@@ -571,10 +571,11 @@ def _unit_or_zero(v):
     return v / n if n > 0 else np.zeros(3)
 
 
-def _boost_uniform(v) -> tuple[float, float, float, float]:
-    """(speed, γ, 1 − speed, 0) with 1 − speed from γ in double precision (no float32 cancellation)."""
+def _boost_uniform(v, gamma: float | None = None) -> tuple[float, float, float, float]:
+    """(speed, γ, 1 − speed, 0) with 1 − speed from γ in double precision (no float32 cancellation);
+    ``gamma``: v's Lorentz factor where known better than from v (LocalObserver.gamma)."""
     speed = float(np.linalg.norm(v))
-    gamma = float(lorentz_factor(np.asarray(v, dtype=float)))
+    gamma = float(lorentz_factor(np.asarray(v, dtype=float))) if gamma is None else float(gamma)
     return speed, gamma, 1.0 / (gamma * gamma * (1.0 + speed)), 0.0
 
 

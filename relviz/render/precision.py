@@ -4,12 +4,16 @@ misplace the silhouette's edge by a visible fraction of a pixel (issue 16).
 The shader's direction chain (pixel → n_obs → n_P by the observer's aberration → the look angle and
 its offsets to the edges, shaders/sky.glsl) has two float32 errors:
 
-- the aberration's coefficient c = (γ − 1)(n·v̂) − γv, a difference of terms of size γ, rounds by
-  ~εγ (ε = 2⁻²⁴); the unnormalised n + c v̂ has length D = γ(1 − v·n) = ω_P/ω_obs, so n_P errs by
-  εγ/D, and since the aberration stretches the observer's angles by 1/D, the error on the screen is
-  ≈ εγ whatever the direction: at most ABERRATION_ERROR γ = 2εγ (tests/render/test_precision.py:
-  0.5–2 εγ for γ = 1.5–10⁵ in float32 arithmetic; 1.3 εγ on llvmpipe at γ = 125,
-  tests/render/test_every_pixel.py);
+- the aberration (physics.glsl aberrate): its old coefficient c = (γ − 1)(n·v̂) − γv of n + c v̂
+  rounded by ~εγ (ε = 2⁻²⁴), and as n + c v̂ has length D = γ(1 − v·n) = ω_P/ω_obs and the
+  aberration stretches the observer's angles by 1/D, that was ≈ εγ on the screen whatever the
+  direction (0.5–2 εγ; 1.3 εγ on llvmpipe at γ = 125). It now takes n_P's parts n_⊥ and
+  γ(n·v̂ − v) from n ∓ v̂ (as relviz.physics.spacetime.aberrate), which carry only the rounding of
+  its float32 inputs: ≤ 2.5 ε on the screen for γ = 1.5–10⁵ (tests/render/test_precision.py),
+  0.00019 px where the old one erred by 0.035 (tests/render/test_every_pixel.py, γ = 125, 1°,
+  64 px). The rule still budgets ABERRATION_ERROR γ = 2εγ for it, a bound that holds with room
+  (views with large γ keep the double path); lowering it to the new constant is a change of the
+  rule to be measured on the bench's hard views;
 - the look angle in P itself, LOOK_ANGLE_ERROR ≈ 4·10⁻⁶ rad on llvmpipe (its float32 atan, measured
   in docs/bench.md's float32 fallback table), seen on the screen times D.
 

@@ -24,7 +24,7 @@ def sphere(n=400, seed=0):
 class Switches:
     def __init__(self, **off):
         for name in ("aberration", "doppler", "intensity", "lensing", "gravitational_shift", "amplification"):
-            setattr(self, name, not off.get(name, False) is True)
+            setattr(self, name, off.get(name, False) is not True)
 
 
 @pytest.mark.parametrize("r", [30.0, 4.0, 3.0, 2.5, 2.0001])

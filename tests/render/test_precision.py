@@ -19,15 +19,22 @@ def aberrate_float32(n, speed, gamma):
     n = n.astype(F32)
     v_hat = np.array([1.0, 0.0, 0.0], dtype=F32)
     along = n @ v_hat
-    m = n + ((F32(gamma) - F32(1.0)) * along - F32(gamma) * F32(speed))[:, None] * v_hat
+    ahead = along >= 0
+    d = np.where(ahead[:, None], n - v_hat, n + v_hat)
+    half_dd = F32(0.5) * np.sum(d * d, axis=-1, dtype=F32)
+    across = d + np.where(ahead, half_dd, -half_dd)[:, None] * v_hat
+    one_minus_speed = F32(1.0 / (gamma * gamma * (1.0 + speed)))
+    parallel = F32(gamma) * np.where(ahead, one_minus_speed - half_dd, along - F32(speed))
+    m = (across + parallel[:, None] * v_hat).astype(F32)
     return m / np.linalg.norm(m, axis=-1, keepdims=True)
 
 
 @pytest.mark.parametrize("gamma", [1.5, 10.0, 100.0, 1414.0, 1e4, 1e5])
 def test_float32_error_estimate_against_the_float32_chain(gamma):
     """The largest error, as an angle in the observer's frame (the P-frame error times D, since
-    the aberration stretches the observer's angles by 1/D), lies under the bound ABERRATION_ERROR γ
-    = 2εγ and above εγ/3 (measured 0.5–2 ×): the bound holds, and tracks γ over five decades."""
+    the aberration stretches the observer's angles by 1/D), is under 4ε whatever γ: n_⊥ and
+    γ(n·v̂ − v) from n ∓ v̂ carry only the inputs' rounding (measured 2.1–2.5 ε; the old coefficient
+    (γ − 1)(n·v̂) − γv rounded by 0.5–2 εγ), well under the rule's bound ABERRATION_ERROR γ."""
     rng = np.random.default_rng(7)
     speed = np.sqrt((1.0 - 1.0 / gamma) * (1.0 + 1.0 / gamma))
     theta = np.geomspace(1e-3 / gamma, np.pi, 4000)
@@ -38,7 +45,7 @@ def test_float32_error_estimate_against_the_float32_chain(gamma):
     exact, doppler = aberrate(n, np.array([speed, 0.0, 0.0]))
     rounded = aberrate_float32(n, speed, gamma).astype(float)
     error = np.arctan2(np.linalg.norm(np.cross(rounded, exact), axis=-1), np.sum(rounded * exact, axis=-1))
-    assert FLOAT32_ROUNDOFF * gamma / 3 < np.max(error * doppler) <= ABERRATION_ERROR * gamma
+    assert np.max(error * doppler) < min(4 * FLOAT32_ROUNDOFF, ABERRATION_ERROR * gamma)
 
 
 def test_float32_error_in_pixels_scales_with_the_field():
