@@ -519,6 +519,19 @@ def test_bound_geodesic_folds_by_its_radial_period():
         assert state.phi == pytest.approx(y[2] + turns * sweep, abs=slack)
 
 
+def radius_band_at_tau_max(orbit, energy, ang):
+    """The largest r that τ_max's resolution leaves possible for r(τ_max), whose target is R_MIN.
+
+    The plunge to R_MIN runs on its own clock from its r = 2 crossing (within π M), where scipy's
+    event root is found to 2ε π (brentq stops within half its rtol = 4ε); τ_max is that clock's end
+    plus the crossing's time, rounded, and state(τ_max) takes the clock back by a subtraction: each
+    costs half an ulp of τ_max. Over Δτ = ulp(τ_max) + 2επ the orbit moves from R_MIN to the r with
+    ∫_{R_MIN}^{r} dτ = Δτ; below R_MIN it could only reach 0.
+    """
+    resolution = math.ulp(orbit.tau_max) + 2 * np.finfo(float).eps * math.pi
+    return brentq(lambda r: proper_time_between(energy, ang, R_MIN, r) - resolution, R_MIN, 2.0)
+
+
 def test_orbits_that_climb_far_before_they_fall_reach_r_min():
     """Issue 11 item 4: E in [0.99999999, 1) at r = 10, L = 0 ("an orbit predicted to fall in did
     not"), a plunge from r = 1e8 and a capture from r = 1e5 ("Required step size …"): their times
@@ -535,18 +548,19 @@ def test_orbits_that_climb_far_before_they_fall_reach_r_min():
         return math.sqrt(apex**3 / 8) * (eta + math.sin(eta))
 
     assert orbit.tau_max == pytest.approx(from_apex(10.0) + from_apex(R_MIN), rel=1.5e-12 / (1 - energy**2))
-    assert orbit.state(orbit.tau_max).r == pytest.approx(R_MIN, rel=1e-6)
+    # τ_max ≈ 1.1e12 has ulp 1.2e-4 M, over which the plunge at dr/dτ ≈ √(2/r) spans r ≈ 0 … 4e-3
+    r_far = radius_band_at_tau_max(orbit, energy, 0.0)
+    assert r_far == pytest.approx((R_MIN**1.5 + 1.5 * math.sqrt(2) * math.ulp(orbit.tau_max)) ** (2 / 3), rel=1e-2)
+    assert 0.0 < orbit.state(orbit.tau_max).r <= r_far
     plunge = GeodesicOrbit(1.0, 0.0, 1e8)
     assert plunge.tau_max == pytest.approx((1e8**1.5 - R_MIN**1.5) / (1.5 * math.sqrt(2)), rel=1e-9)
     capture = GeodesicOrbit(1.0, 3.9, 1e5)
     assert capture.tau_max == pytest.approx(proper_time_between(1.0, 3.9, R_MIN, 1e5), rel=1e-9)
-    # r(τ_max) is conditioned by τ_max's own resolution: the event's root (scipy's brentq stops within
-    # 2ε τ, half its rtol = 4ε) plus the rounding of τ ≈ 1.5e7 (ulp 1.9e-9 M). At r ~ R_MIN this orbit
-    # falls at dr/dτ ≈ √(2L²/r³) ≈ 1.7e5, so that Δτ spans radii from ~0 to r_far below, ∫ dτ = Δτ
-    # away from R_MIN (about 2 R_MIN; one ulp alone spans R_MIN … 1.27 R_MIN)
-    resolution = 2 * np.finfo(float).eps * capture.tau_max + math.ulp(capture.tau_max)
-    r_far = brentq(lambda r: proper_time_between(1.0, 3.9, R_MIN, r) - resolution, R_MIN, 1.0)
-    assert r_far == pytest.approx((R_MIN**2.5 + 2.5 * math.sqrt(2) * 3.9 * resolution) ** 0.4, rel=1e-2)
+    # r(τ_max) is conditioned by τ_max's resolution (radius_band_at_tau_max): τ ≈ 1.5e7 has ulp
+    # 1.9e-9 M, and at r ~ R_MIN this orbit falls at dr/dτ ≈ √(2L²/r³) ≈ 1.7e5, so the band is
+    # R_MIN … 1.27 R_MIN (issue 23 item 6: 1.0617 R_MIN was measured, against a 2 % tolerance)
+    r_far = radius_band_at_tau_max(capture, 1.0, 3.9)
+    assert r_far == pytest.approx((R_MIN**2.5 + 2.5 * math.sqrt(2) * 3.9 * math.ulp(capture.tau_max)) ** 0.4, rel=1e-2)
     assert 0.0 < capture.state(capture.tau_max).r <= r_far
 
 
