@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from relviz import __version__
-from relviz.outputs import to_stdout
+from relviz.outputs import printable_line, to_stdout
 from relviz.render import RenderNotice
 
 INTERRUPTED = 130  # the shell's status for a command ended by SIGINT (128 + 2)
@@ -491,13 +491,6 @@ def main(argv: list[str] | None = None) -> int:
         left = "" if isinstance(error, OutputError) else _outputs_left(args)
         print(printable_line(f"relviz {args.command}: error: {error}{left}"), file=sys.stderr)
         return 2
-
-
-def printable_line(text: str) -> str:
-    """``text`` with every character that is not printable (newlines, tabs, terminal escapes such as
-    ESC ] 0 ; … BEL, the line and paragraph separators) written as its Python escape: a message
-    quoting a file's text stays one line and cannot retitle or clear the terminal."""
-    return "".join(char if char.isprintable() else char.encode("unicode_escape").decode("ascii") for char in text)
 
 
 def standard_streams() -> None:

@@ -40,6 +40,13 @@ class OutputError(OSError):
     """A write that failed; the message names the file and says what was left of it."""
 
 
+def printable_line(text: str) -> str:
+    """``text`` with every character that is not printable (newlines, tabs, terminal escapes such as
+    ESC ] 0 ; … BEL, the line and paragraph separators) written as its Python escape: a message
+    quoting a file's text stays one line and cannot retitle or clear the terminal."""
+    return "".join(char if char.isprintable() else char.encode("unicode_escape").decode("ascii") for char in text)
+
+
 def to_stdout(line: str | None = None) -> None:
     """Print ``line`` of a command's result and flush standard output (without a line: flush what was
     printed). Standard output that cannot take it (a full disk: ``> /dev/full``; a pipe whose reader

@@ -7,7 +7,8 @@ import json
 import pytest
 from PIL import Image, PngImagePlugin
 
-from relviz.cli import main, printable_line
+from relviz.cli import main
+from relviz.outputs import printable_line
 from relviz.render.png import SCENE_KEY
 
 ESCAPES = "\n\u001b]0;you have been pwned\u0007\u001b[2J\u2028!"

@@ -22,11 +22,10 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import QApplication
 
-from relviz.cli import printable_line
 from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
 from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, Lesson, LessonError, languages, lesson_names
-from relviz.outputs import atomic_file, to_stdout
+from relviz.outputs import atomic_file, printable_line, to_stdout
 
 FIRST_FRAME_TIMEOUT_MS = 180_000
 GL_START_TIMEOUT_MS = 20_000  # the view's OpenGL must have started by then (it takes < 1 s here)
