@@ -1040,7 +1040,7 @@ def plot_hard_views(result: dict, path) -> None:
     axes.set_ylabel(f"sky position error (px at {result['window']})")
     axes.set_title("relviz bench: error against cost. GL: filled, the median over the hard views a method can "
                    "draw,\nits bar up to the worst of them; hollow, the ordinary view", fontsize=9)
-    axes.legend(fontsize=7, loc="lower left")
+    axes.legend(fontsize=7, loc="upper right")
     axes.grid(True, which="both", lw=0.3)
     figure.tight_layout()
     figure.savefig(path)
