@@ -407,6 +407,7 @@ class MainWindow(QMainWindow):
         self.message = QLabel()
         self.message.setObjectName("statusError")
         self.message.setTextFormat(Qt.TextFormat.PlainText)  # it quotes files: their text is never markup
+        self.message.setWordWrap(True)  # a long refusal (French at 1024×768) wraps, never cut at the border
         self.frame_rate_label = QLabel()
         self.frame_rate_label.setMinimumWidth(self.frame_rate_label.fontMetrics().horizontalAdvance(
             self._frame_line(8888, 8888, False, 1.0, 888.0, 88.8)))

@@ -31,6 +31,7 @@ def plain_twin(label):
     twin.setFont(label.font())
     twin.setMargin(label.margin())
     twin.setStyleSheet(label.styleSheet())
+    twin.setWordWrap(label.wordWrap())
     return twin
 
 
@@ -45,9 +46,10 @@ def test_a_key_from_a_shared_png_shows_as_its_characters_in_the_status_bar(windo
     qtbot.wait(50)  # the layout settles
     label = window.message
     assert key in label.text() and "unknown key" in label.text()
-    line = label.fontMetrics().height()
-    assert label.sizeHint().height() < 2 * line  # one line of text: no 3000-pixel image, no heading
-    assert label.sizeHint().width() == plain_twin(label).sizeHint().width()  # all of it laid out, nothing hidden
+    line, width = label.fontMetrics().height(), label.width()
+    high = label.heightForWidth(width)  # the status line wraps a long message (issue 24 item 17): never cut
+    assert high < 8 * line  # lines of text: no 3000-pixel image, no heading
+    assert high == plain_twin(label).heightForWidth(width)  # laid out as its characters, all of them
     assert window.size() == size
 
 
