@@ -41,13 +41,17 @@ from relviz.gui.editor import user_lessons
 from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel
 from relviz.gui.player import Player
-from relviz.teaching.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
+from relviz.teaching.lessons import LEVELS, Lesson, LessonError, Step, lesson_names, load_lesson, translated
 from relviz.teaching.progress import Progress
 from relviz.teaching.questions import Question, Task, Verdict
 from relviz.scene import SceneError
 
 PROGRESS_KEY = "lessons/progress"  # the QSettings key of the progress (relviz.teaching.progress JSON)
 TEXT_TAB, QUESTIONS_TAB, TEACHER_TAB = range(3)
+NAME_ROLE = Qt.ItemDataRole.UserRole + 1  # a shipped lesson's name on its chooser row (headings have none)
+LEVEL_HEADINGS = {  # the chooser's heading over the lessons of a level after the first (relviz.teaching.lessons.LEVELS)
+    "school": QT_TRANSLATE_NOOP("LessonPanel", "For schools (ages 14–18), without formulas"),
+}
 LINK_COLOUR = "#8cc8ff"  # the glossary links in the narration: readable on the dark panel
 RIGHT_MARK, WRONG_MARK = "✔", "✘"  # with the words: the outcome is not told by colour alone
 
@@ -350,22 +354,38 @@ class LessonPanel(QWidget):
         return self.tr("Step {number} of {count}:  {title}").format(number=index + 1, count=count, title=title)
 
     def _list_lessons(self) -> None:
+        """The shipped lessons by level (relviz.teaching.lessons.LEVELS): the first level's first, then
+        each other level under its heading; then the user's own."""
         self.chooser.clear()
-        for name in self.names:
-            lesson = self._lesson(name)
-            self.chooser.addItem(lesson.title if isinstance(lesson, Lesson)
-                                 else self.tr("{name} (cannot be read)").format(name=name))
+        lessons = {name: self._lesson(name) for name in self.names}
+        levels = {name: lesson.level if isinstance(lesson, Lesson) else LEVELS[0] for name, lesson in lessons.items()}
+        for level in LEVELS:
+            names = [name for name in self.names if levels[name] == level]
+            if names and level in LEVEL_HEADINGS and self.chooser.count():
+                self._heading(translate("LessonPanel", LEVEL_HEADINGS[level]))
+            for name in names:
+                lesson = lessons[name]
+                self.chooser.addItem(lesson.title if isinstance(lesson, Lesson)
+                                     else self.tr("{name} (cannot be read)").format(name=name))
+                self.chooser.setItemData(self.chooser.count() - 1, name, NAME_ROLE)
         self._list_my_lessons()
+
+    def _heading(self, text: str) -> None:
+        """A heading row of the chooser, after a separator: it cannot be chosen."""
+        self.chooser.insertSeparator(self.chooser.count())
+        self.chooser.addItem(text)
+        self.chooser.model().item(self.chooser.count() - 1).setEnabled(False)
+
+    def _row(self, name: str) -> int:
+        """The chooser's row of a shipped lesson."""
+        return self.chooser.findData(name, NAME_ROLE)
 
     def _list_my_lessons(self) -> None:
         """The user's own lessons (relviz.gui.editor.user_lessons) under a heading "My lessons"."""
         self.my_lessons = user_lessons()
         if not self.my_lessons:
             return
-        self.chooser.insertSeparator(self.chooser.count())
-        self.chooser.addItem(self.tr("My lessons"))
-        heading = self.chooser.model().item(self.chooser.count() - 1)
-        heading.setEnabled(False)
+        self._heading(self.tr("My lessons"))
         for path in self.my_lessons:
             self.chooser.addItem(path.stem, str(path))
 
@@ -377,8 +397,9 @@ class LessonPanel(QWidget):
 
     def _chosen(self, index: int) -> None:
         """A lesson chosen: a shipped one where it was left, or one of the user's from its file."""
-        if index < len(self.names):
-            self.show_lesson(self.names[index], self.progress.resume_step(self.names[index]))
+        name = self.chooser.itemData(index, NAME_ROLE)
+        if name:
+            self.show_lesson(name, self.progress.resume_step(name))
         elif self.chooser.itemData(index):
             self.open_file.emit(self.chooser.itemData(index))
 
@@ -434,9 +455,9 @@ class LessonPanel(QWidget):
         lesson = self._lesson(name)
         if isinstance(lesson, LessonError):
             self.show_no_lesson(str(lesson), self.tr("This lesson cannot be read"))
-            self.chooser.setCurrentIndex(self.names.index(name))
+            self.chooser.setCurrentIndex(self._row(name))
             return
-        self.chooser.setCurrentIndex(self.names.index(name))
+        self.chooser.setCurrentIndex(self._row(name))
         self.lesson = lesson
         self.chooser.setToolTip(f"<b>{html.escape(lesson.title)}</b><br>{html.escape(lesson.summary)}")
         self.show_step(min(step_index, len(lesson.steps) - 1))

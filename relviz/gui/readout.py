@@ -84,6 +84,14 @@ class RayReadout:
             parts.append(f"φ∞ = {number(self.phi_inf_deg, '.2f')}°")
         return SEPARATOR.join(parts)
 
+    def school_text(self) -> str:
+        """The readout in plain words, for a school lesson (relviz.teaching.school), in the window's language."""
+        from PySide6.QtCore import QLocale
+
+        from relviz.teaching.school import school_readout
+
+        return school_readout(self, QLocale().name().split("_")[0])
+
 
 def observer_readouts(view: View) -> dict[str, str]:
     """What the observer measures, in words: its r, speed and γ relative to the effects frame (the

@@ -875,7 +875,8 @@ class MainWindow(QMainWindow):
         self._message_timer.start()
 
     def _show_ray(self, readout: RayReadout) -> None:
-        self.readout.setText(readout.text())
+        lesson = self.lesson_panel.lesson  # a school lesson's readout speaks without formulas
+        self.readout.setText(readout.school_text() if lesson is not None and lesson.level == "school" else readout.text())
         self.plots.deflection.mark_ray(readout)
 
     def _show_frame(self, frame: Frame) -> None:

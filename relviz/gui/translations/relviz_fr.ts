@@ -757,6 +757,10 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>LessonPanel</name>
     <message>
+        <source>For schools (ages 14–18), without formulas</source>
+        <translation>Pour le collège et le lycée (14–18 ans), sans formules</translation>
+    </message>
+    <message>
         <location filename="../lesson_panel.py" line="263"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
@@ -1565,6 +1569,73 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <source>{value} is not one of {allowed}</source>
         <translation>{value} n&apos;est pas l&apos;une des valeurs {allowed}</translation>
+    </message>
+</context>
+<context>
+    <name>SchoolReadout</name>
+    <message>
+        <source>this light came the short way, on this side of the hole</source>
+        <translation>cette lumière est venue par le chemin court, de ce côté du trou</translation>
+    </message>
+    <message>
+        <source>this light went round the far side of the hole: a second picture of the sky</source>
+        <translation>cette lumière a contourné le trou par l&apos;autre côté&#xa0;: une deuxième image du ciel</translation>
+    </message>
+    <message>
+        <source>this light went once around the hole</source>
+        <translation>cette lumière a fait une fois le tour du trou</translation>
+    </message>
+    <message>
+        <source>this light went {turns} times around the hole</source>
+        <translation>cette lumière a fait {turns} fois le tour du trou</translation>
+    </message>
+    <message>
+        <source>no black hole here: this light came straight to you</source>
+        <translation>pas de trou noir ici&#xa0;: cette lumière vous arrive en ligne droite</translation>
+    </message>
+    <message>
+        <source>this light comes from another universe, beyond the hole</source>
+        <translation>cette lumière vient d&apos;un autre univers, au-delà du trou</translation>
+    </message>
+    <message>
+        <source>this light comes from the white hole</source>
+        <translation>cette lumière vient du trou blanc</translation>
+    </message>
+    <message>
+        <source>no light reaches you from here: this is the black disc</source>
+        <translation>aucune lumière ne vous vient d&apos;ici&#xa0;: c&apos;est le disque noir</translation>
+    </message>
+    <message>
+        <source>this light keeps its colour</source>
+        <translation>cette lumière garde sa couleur</translation>
+    </message>
+    <message>
+        <source>this light is bluer: you move toward it</source>
+        <translation>cette lumière est plus bleue&#xa0;: vous allez vers elle</translation>
+    </message>
+    <message>
+        <source>this light is bluer: it gained energy falling toward the hole</source>
+        <translation>cette lumière est plus bleue&#xa0;: elle a gagné de l&apos;énergie en tombant vers le trou</translation>
+    </message>
+    <message>
+        <source>this light is redder: you move away from it</source>
+        <translation>cette lumière est plus rouge&#xa0;: vous vous éloignez d&apos;elle</translation>
+    </message>
+    <message>
+        <source>this light is redder: it lost energy climbing away from the hole</source>
+        <translation>cette lumière est plus rouge&#xa0;: elle a perdu de l&apos;énergie en s&apos;éloignant du trou</translation>
+    </message>
+    <message>
+        <source>the hole makes it brighter, as a magnifying glass does</source>
+        <translation>le trou la rend plus brillante, comme une loupe</translation>
+    </message>
+    <message>
+        <source>the hole spreads it out: it is fainter</source>
+        <translation>le trou l&apos;étale&#xa0;: elle est plus pâle</translation>
+    </message>
+    <message>
+        <source>{angle}° from the hole</source>
+        <translation>à {angle}° du trou</translation>
     </message>
 </context>
 <context>
