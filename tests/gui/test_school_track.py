@@ -10,7 +10,8 @@ SCHOOL = [name for name in lesson_names() if load_lesson(name).level == "school"
 
 def rows(chooser):
     model = chooser.model()
-    return [(chooser.itemText(row), model.item(row).isEnabled(), chooser.itemData(row, 257)) for row in range(chooser.count())]
+    return [(chooser.itemText(row), model.item(row).isEnabled(), chooser.itemData(row, 257))
+            for row in range(chooser.count())]
 
 
 def test_the_chooser_groups_the_school_lessons_under_their_heading(window):
