@@ -90,7 +90,8 @@ WORDS = {  # the worksheet's own words, translated through relviz/gui/translatio
     "right": QT_TRANSLATE_NOOP("Worksheet", "right"),
     "wrong": QT_TRANSLATE_NOOP("Worksheet", "wrong"),
     "find": QT_TRANSLATE_NOOP("Worksheet", "Find it"),
-    "mark": QT_TRANSLATE_NOOP("Worksheet", "Mark it on the picture above (in the window, click it: relviz judges the click)."),
+    "mark": QT_TRANSLATE_NOOP("Worksheet",
+                              "Mark it on the picture above (in the window, click it: relviz judges the click)."),
     "hint": QT_TRANSLATE_NOOP("Worksheet", "Hint"),
     "before": QT_TRANSLATE_NOOP("Worksheet", "before the step's switches: predict first"),
     "then": QT_TRANSLATE_NOOP("Worksheet", "Now look: the step's view, once you have answered"),
@@ -125,7 +126,8 @@ ol.choices { list-style: upper-alpha; } .box { display: inline-block; width: 0.9
 .nobreak { white-space: nowrap; }
 @media print {
   body { margin: 0; max-width: none; font-size: 11pt; }
-  figure, .question, .task { break-inside: avoid; page-break-inside: avoid; }
+  figure, .question, .task, .opening { break-inside: avoid; page-break-inside: avoid; }
+  h2 { break-after: avoid; page-break-after: avoid; }
   .teacher, .answer { background: none; border-left: 2px solid #000; }
   a { color: inherit; text-decoration: none; }
 }
@@ -229,15 +231,16 @@ def worksheet_html(lesson: Lesson, answers: bool, render: Render, language: str 
         if light:
             pictures = [light(image, scene, printed_labels(step, answers))
                         for image, scene in zip(pictures, step_scenes)]
-        body = [f'<section class="step"><h2>{said["step"]} {number}{said["colon"]} {_text(step.title)}</h2>']
+        heading = f'<h2>{said["step"]} {number}{said["colon"]} {_text(step.title)}</h2>'
         waiting = len(pictures) == 2
         predictions = [question for question in step.questions if question.predict and waiting]
+        first = _figure(pictures[0], number, step, said["before"] if waiting else said["view"], said)
+        body = [f'<section class="step"><div class="opening">{heading}{first}</div>']  # printed: never apart
         if waiting:  # the prediction, with room for it, before the view and the text that give it away
-            body.append(_figure(pictures[0], number, step, said["before"], said))
             for question in predictions:
                 question_number += 1
                 body.append(_question_html(question_number, question, answers, said, language))
-        body.append(_figure(pictures[-1], number, step, said["then"] if waiting else said["view"], said))
+            body.append(_figure(pictures[-1], number, step, said["then"], said))
         body.append(f'<p class="narration">{_text(step.text)}</p>')
         for question in step.questions:
             if question not in predictions:

@@ -270,3 +270,20 @@ def test_a_short_lesson_name_is_its_unique_start_or_a_list_of_the_names(tmp_path
         assert main(["worksheet", name, "-o", str(tmp_path / "s.html")]) == 2
         error = capsys.readouterr().err.strip()
         assert len(error.splitlines()) == 1 and all(n in error for n in listed)
+
+
+def test_a_printed_step_never_leaves_its_heading_alone_at_the_foot_of_a_page():
+    """Each step's heading and its first picture are one block the print stylesheet keeps whole, and a
+    heading never ends a page (a school sheet printed from Chromium left "Step 2" alone under step 1)."""
+    import re
+
+    from relviz.teaching.worksheet import STYLE, worksheet_html
+
+    page = worksheet_html(load_lesson("21_school_every_star_twice"), False, Recorder())
+    steps = page.split('<section class="step">')[1:]
+    assert len(steps) == 3
+    for step in steps:
+        assert re.match(r'<div class="opening"><h2>[^<]*</h2><figure>.*?</figure></div>', step, re.DOTALL), step[:200]
+    printed = STYLE.split("@media print", 1)[1]
+    assert re.search(r"\.opening[^{]*\{[^}]*break-inside: avoid", printed)
+    assert re.search(r"h2 \{[^}]*break-after: avoid", printed)
