@@ -153,8 +153,10 @@ def _written(text: str, language: str) -> str:
     """A quoted value in ``language``: decimal sign, and where that sign is a comma, intervals as
     French writes them ("[0.5, 3)" → "[0,5 ; 3[")."""
     if DECIMAL_SIGNS.get(language, ".") == ",":
-        text = _INTERVAL.sub(lambda m: f"{'[' if m[1] == '[' else ']'}{m[2]}\u00a0; {m[3]}{']' if m[4] == ']' else '['}",
-                             text)
+        def french(m: re.Match) -> str:
+            return f"{'[' if m[1] == '[' else ']'}{m[2]}\u00a0; {m[3]}{']' if m[4] == ']' else '['}"
+
+        text = _INTERVAL.sub(french, text)
     return with_decimal_sign(text, language)
 
 

@@ -5,6 +5,7 @@ named objects and curves a step labels written in dark ink beside them."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from PIL import Image, ImageDraw
@@ -55,15 +56,59 @@ def light_picture(image: np.ndarray, scene: Scene, labels: Sequence[str] = (), l
         points = [tuple(point) for point in ring.points if np.all(np.isfinite(point))]
         for start in range(0, len(points) - 1, 4):
             draw.line(points[start:start + 3], fill=INK_OUTLINE, width=1)
+    for text, box in label_boxes(view, labels, width, height, font, language, edge, ring):
+        if box.marker is not None:
+            x, y = box.marker
+            draw.ellipse([x - 4, y - 4, x + 4, y + 4], outline=(0, 0, 0))
+        draw.text(box.corner, text, fill=(0, 0, 0), font=font, stroke_width=2, stroke_fill=(255, 255, 255))
+    return np.asarray(picture)
+
+
+@dataclass(frozen=True)
+class Placed:
+    """Where a printed label's text goes: its box (left, top, right, bottom), the corner PIL draws the
+    text at, and the marker's centre (None for a curve's name)."""
+
+    box: tuple[float, float, float, float]
+    corner: tuple[float, float]
+    marker: tuple[float, float] | None
+
+
+def _overlap(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def label_boxes(view: View, labels: Sequence[str], width: int, height: int, font, language: str = "en",
+                edge=None, ring=None) -> list[tuple[str, Placed]]:
+    """The printed labels' texts and places: a curve's name at its topmost point, each named object's
+    beside its marker; each label tries the right of its point, then its left, above and below, and
+    takes the first place inside the picture clear of every label placed before it (a label with no
+    such place is left out rather than printed over another)."""
+    edge = silhouette_edge(view, width, height) if edge is None else edge
+    ring = (einstein_ring(view, width, height) if RING in labels else None) if ring is None else ring
+    wanted = []  # (text, anchor x, anchor y, marker?)
     for curve in (edge, ring):  # a curve's name at its topmost point
         if curve is not None and curve.name in labels and np.isfinite(curve.points).all(axis=1).any():
             finite = curve.points[np.isfinite(curve.points).all(axis=1)]
             top = finite[np.argmin(finite[:, 1])]
-            draw.text((top[0] + 4, top[1] + 2), translate("SkyName", curve.name, language), fill=(0, 0, 0), font=font)
+            wanted.append((translate("SkyName", curve.name, language), float(top[0]), float(top[1]), False))
     objects = [o for name, o in sky_objects().items() if name in labels]
     for label in image_labels(view, objects, width, height):
-        draw.ellipse([label.x - 4, label.y - 4, label.x + 4, label.y + 4], outline=(0, 0, 0))
         name = translate("SkyName", label.name, language)
         text = name if label.order == 0 else f"{name} ({label.order + 1})"
-        draw.text((label.x + 6, label.y - 6), text, fill=(0, 0, 0), font=font)
-    return np.asarray(picture)
+        wanted.append((text, float(label.x), float(label.y), True))
+    placed: list[tuple[str, Placed]] = []
+    taken = [(x - 5, y - 5, x + 5, y + 5) for _, x, y, marker in wanted if marker]  # the markers themselves
+    for text, x, y, marker in wanted:
+        left, top, right, bottom = font.getbbox(text, stroke_width=2)
+        w, h = right - left, bottom - top
+        gap = 7 if marker else 3
+        for cx, cy in ((x + gap, y - h / 2), (x - gap - w, y - h / 2), (x - w / 2, y - gap - h), (x - w / 2, y + gap)):
+            box = (cx, cy, cx + w, cy + h)
+            mine = (x - 5, y - 5, x + 5, y + 5)
+            clear = all(not _overlap(box, other) for other in taken if other != mine)
+            if clear and box[0] >= 0 and box[1] >= 0 and box[2] <= width and box[3] <= height:
+                taken.append(box)
+                placed.append((text, Placed(box, (cx - left, cy - top), (x, y) if marker else None)))
+                break
+    return placed

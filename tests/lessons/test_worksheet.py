@@ -192,7 +192,8 @@ def test_room_to_write_grows_with_what_the_answer_needs():
                      [q for q in step.questions if q.predict] + [q for q in step.questions if not q.predict]]
         lines = [int(value) for section in sections for kind, value in section if kind == "lines"]
         assert len(lines) == len(questions), name
-        sized += [(len(q.explain[0] if q.numeric else q.explain[q.answer]), count) for q, count in zip(questions, lines)]
+        sized += [(len(q.explain[0] if q.numeric else q.explain[q.answer]), count)
+                  for q, count in zip(questions, lines)]
     assert min(count for _, count in sized) >= MIN_LINES
     ordered = [count for _, count in sorted(sized)]
     assert ordered == sorted(ordered) and ordered[-1] > ordered[0]
@@ -254,7 +255,8 @@ def test_the_command_line_speaks_the_system_language(tmp_path, capsys, monkeypat
 
 
 def test_an_unknown_language_is_refused_in_one_line_listing_those_there_are(tmp_path, capsys):
-    for argv in (["lessons", "--language", "de"], ["worksheet", "02", "-o", str(tmp_path / "s.html"), "--language", "de"]):
+    for argv in (["lessons", "--language", "de"],
+                 ["worksheet", "02", "-o", str(tmp_path / "s.html"), "--language", "de"]):
         assert main(argv) == 2
         error = capsys.readouterr().err.strip()
         assert len(error.splitlines()) == 1 and "'de'" in error and "en, fr" in error
@@ -287,3 +289,38 @@ def test_a_printed_step_never_leaves_its_heading_alone_at_the_foot_of_a_page():
     printed = STYLE.split("@media print", 1)[1]
     assert re.search(r"\.opening[^{]*\{[^}]*break-inside: avoid", printed)
     assert re.search(r"h2 \{[^}]*break-after: avoid", printed)
+
+
+def test_printed_labels_never_overlap_and_stay_inside_the_picture():
+    """--light: on every labelled step of every lesson, at the worksheet's picture size, no two printed
+    labels' boxes meet, none covers another's marker, and each lies inside the picture; a star's name
+    sits beside its own marker (lesson 21 step 2 printed "silhouette" across "LMC (3)")."""
+    from relviz.fonts import label_font
+    from relviz.render.printed import label_boxes
+    from relviz.view import View
+
+    width, height = 480, 360  # relviz worksheet's --size default
+    font = label_font(max(11, round(height * 0.035)))
+    checked = 0
+    for name in lesson_names():
+        for number, step in enumerate(load_lesson(name).steps, start=1):
+            if not step.labels:
+                continue
+            placed = label_boxes(View.from_scene(step.scene_at(0.0)), step.labels, width, height, font)
+            boxes = [where.box for _, where in placed]
+            markers = [where.marker for _, where in placed if where.marker is not None]
+            for index, (text, where) in enumerate(placed):
+                left, top, right, bottom = where.box
+                assert 0 <= left and 0 <= top and right <= width and bottom <= height, (name, number, text)
+                for other in boxes[index + 1:]:
+                    assert not (left < other[2] and other[0] < right and top < other[3] and other[1] < bottom), \
+                        (name, number, text)
+                for x, y in markers:
+                    if where.marker != (x, y):
+                        covers = left < x + 4 and x - 4 < right and top < y + 4 and y - 4 < bottom
+                        assert not covers, (name, number, text)
+                if where.marker is not None:  # beside its own marker
+                    x, y = where.marker
+                    assert min(abs(left - x), abs(right - x), abs(top - y), abs(bottom - y)) < 12
+            checked += len(placed)
+    assert checked > 40
