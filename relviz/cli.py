@@ -460,7 +460,11 @@ def main(argv: list[str] | None = None) -> int:
     standard_streams()
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if args.command == "lessons" and extra and not any(word.startswith("-") for word in extra):
+            args.files += extra  # relviz lessons check --no-render FILE…: files after an option
+        elif extra:
+            parser.parse_args(argv)  # the unknown arguments refused in one line
         if args.command is None:
             args = parser.parse_args(["gui"])
     except SystemExit as done:  # --help, --version, or a bad argument (already reported in one line)

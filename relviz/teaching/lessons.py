@@ -190,9 +190,24 @@ def resolved(lesson: Lesson, language: str = "en", source: str | None = None) ->
     way of writing them): the scene at the start of the step ({name@end}: at the end of its
     animation); a numeric answer "{ring}" gets that number. Each step keeps its ``template``; an
     error names ``source`` (default: the lesson's file)."""
-    steps = tuple(resolved_step(step.template or step, number, source or str(lesson.path), language)
-                  for number, step in enumerate(lesson.steps, start=1))
+    source = source or str(lesson.path)
+    try:
+        steps = tuple(resolved_step(step.template or step, number, source, language)
+                      for number, step in enumerate(lesson.steps, start=1))
+    except LessonError as error:  # on the line of the field's key in the file it came from
+        raise _on_its_line(error) from None
     return dataclasses.replace(lesson, steps=steps)
+
+
+def _on_its_line(error: LessonError) -> LessonError:
+    """The error with the line of its step's field in its file (``error.source``), where it has none."""
+    if error.line is not None:
+        return error
+    try:
+        lines = key_lines(scene_io.read_text(Path(error.source)))
+    except (SceneError, OSError):  # the file is gone or unreadable now: the error as it is
+        return error
+    return LessonError(error.source, error.message, error.step, error.field, line_of(lines, error.step, error.field))
 
 
 def resolved_step(step: Step, number: int, source: str, language: str = "en") -> Step:
@@ -342,7 +357,7 @@ def _lesson_path(path_or_name: str | Path) -> Path:
     if isinstance(path_or_name, Path) or candidate.suffix or len(candidate.parts) > 1:
         return candidate
     path = resource_dir("lessons") / f"{path_or_name}.toml"
-    if not path.is_file():
+    if not path.is_file() and not path.is_symlink() and not path.exists():  # else the reader says what it is
         raise LessonError(path_or_name, f"no such lesson; shipped: {', '.join(lesson_names())}")
     return path
 

@@ -154,7 +154,7 @@ def test_a_bad_lesson_file_says_where_in_one_line_and_the_open_lesson_stays(wind
                    encoding="utf-8")
     assert not window.open_lesson(bad)
     message = window.message.text()
-    assert message.startswith(f"{bad}: step 1: set.observer.r:") and "\n" not in message
+    assert message.startswith(f"{bad}: line 5: step 1: set.observer.r:") and "\n" not in message
     assert window.lesson_panel.lesson.name == "00_welcome" and window.lesson_panel.step_index == 1
 
 
