@@ -424,7 +424,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_lessons)
 
     p = commands.add_parser("worksheet", help="a printable HTML worksheet of a lesson (one picture per step)")
-    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), or a lesson file")
+    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), "
+                                "or a lesson file")
     p.add_argument("-o", "--output", required=True, metavar="SHEET.html", help="HTML file to write")
     p.add_argument("--answers", action="store_true", help="the teacher's copy: answers, explanations, notes")
     p.add_argument("--language", metavar="LANG",

@@ -520,7 +520,8 @@ class _LessonReader:
         for index, task in enumerate(tasks, start=1):
             if task.find in ("image", "ring") and task.order > MAX_TASK_ORDER:
                 raise self.error(f"expected an order of at most {MAX_TASK_ORDER}, got {task.order}: no image of a "
-                                 "higher order is drawn, so the task could never be found", number, f"task {index}.order")
+                                 "higher order is drawn, so the task could never be found", number,
+                                 f"task {index}.order")
         self._check_asked_words(questions, tasks, number)
         if any(question.predict for question in questions) and not table.get("set"):
             raise self.error("a predict question needs the step's set: it is applied after the answer",

@@ -105,7 +105,7 @@ def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path
     panel = window.lesson_panel
     assert panel.lesson.title == "Sirius behind the hole" and len(panel.lesson.steps) == 3
     lesson = Lesson.load(path)
-    for number, step in enumerate(lesson.steps):
+    for number in range(len(lesson.steps)):
         panel.show_step(number)
         assert window.model.scene == shown[number].with_changes(title=lesson.title)
         assert np.array_equal(window.viewport.render_image(*RENDER_SIZE), rendered[number])
