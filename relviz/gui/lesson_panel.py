@@ -526,13 +526,14 @@ class LessonPanel(QWidget):
         self._show_done()
 
     def judge_click(self, x: float, y: float, width: int, height: int) -> Verdict | None:
-        """Judge a click on the view (x, y in a width × height view) for the first task not yet found;
-        None when the step has none left."""
+        """Judge a click on the view (x, y in a width × height view) for every task not yet found: the
+        first it finds is found (one open task never blocks the others), else the miss is said on the
+        first; None when the step has none left."""
         open_tasks = [(number, box) for number, box in enumerate(self.tasks) if not box.found]
         if self.lesson is None or not open_tasks:
             return None
-        number, box = open_tasks[0]
-        verdict = box.task.judge(self.model.view, x, y, width, height)
+        judged = [(number, box, box.task.judge(self.model.view, x, y, width, height)) for number, box in open_tasks]
+        number, box, verdict = next((each for each in judged if each[2].right), judged[0])
         box.show_verdict(verdict)
         if verdict.right:
             self.progress.found(self.lesson.name, self.step_index, number)

@@ -183,3 +183,31 @@ def test_a_copy_in_my_lessons_is_listed_in_the_chooser(window, data_folder):
     assert items[-2:] == ["My lessons", "copied_lesson"]
     chooser.activated.emit(chooser.count() - 1)
     assert window.lesson_panel.lesson.path == lesson.path and window.lesson_panel.lesson.title == "Copied lesson"
+
+
+def test_a_task_that_cannot_be_found_never_blocks_the_steps_others(window, qtbot, tmp_path):
+    """Issue 26 fault 6: clicks were judged for the first open task only, so one whose target is never
+    in the view (here Canopus, far behind the camera) kept the step's other tasks from being found."""
+    from relviz.teaching.authoring import LessonEditor
+
+    window.lesson_panel.show_lesson("04_amplification", 3)  # Sirius 2° from the line of sight
+    editor = LessonEditor()
+    editor.set_lesson(title="Two tasks", summary="S.")
+    editor.add_step(window.model.scene)
+    editor.set_words(0, text="Find them.")
+    canopus = {"prompt": "Click on Canopus.", "find": "image", "star": 30438, "order": 0, "hint": "H.", "explain": "E."}
+    editor.add_task(0, canopus)
+    editor.add_task(0, {**canopus, "prompt": "Click on Sirius's second image.", "star": HIP_SIRIUS, "order": 1})
+    path = tmp_path / "two_tasks.toml"
+    editor.draft.save(path)
+    assert window.open_lesson(path)
+    panel = window.lesson_panel
+    first, second = panel.tasks
+    assert first.task.target(window.model.view, window.viewport.width(), window.viewport.height()) is None
+    clicks = []
+    window.viewport.clicked.connect(lambda *args: clicks.append(args))
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     sirius_image_pixel(window, 1))
+    qtbot.waitUntil(lambda: len(clicks) == 1)
+    assert second.found and not first.found
+    assert panel.progress.is_found(panel.lesson.name, 0, 1) and not panel.progress.is_found(panel.lesson.name, 0, 0)

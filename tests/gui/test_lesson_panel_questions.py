@@ -108,16 +108,18 @@ def test_find_it_clicks_on_the_view_are_judged_by_the_physics(window, qtbot):
     wrong_place = sirius_image_pixel(window, 0)  # the other image: not the one asked for
     clicks = []
     window.viewport.clicked.connect(lambda *args: clicks.append(args))
-    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, wrong_place)
+    nowhere = QPoint(5, 5)  # the corner: neither image
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, nowhere)
     qtbot.waitUntil(lambda: len(clicks) == 1)
-    assert outcome(first) == "✘  Not there. " + first.task.hint and not first.found
-    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, true_place)
-    qtbot.waitUntil(lambda: len(clicks) == 2)
-    assert outcome(first) == "✔  Found it. " + first.task.explain.replace(NO_BREAK, " ") and first.found
-    assert not second.outcome.isVisible()  # the next click goes to the next task
+    assert outcome(first) == "✘  Not there. " + first.task.hint and not first.found  # a miss: said on the first
+    assert not second.outcome.isVisible()
     QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, wrong_place)
+    qtbot.waitUntil(lambda: len(clicks) == 2)
+    assert outcome(second).startswith("✔  Found it.") and second.found  # the first open task does not block it
+    assert not first.found
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, true_place)
     qtbot.waitUntil(lambda: len(clicks) == 3)
-    assert outcome(second).startswith("✔  Found it.") and second.found
+    assert outcome(first) == "✔  Found it. " + first.task.explain.replace(NO_BREAK, " ") and first.found
     assert window.model.scene == panel.lesson.steps[3].scene  # clicks do not turn the view
 
 
