@@ -6,7 +6,13 @@ choosing a step shows its scene in the view. The step's words, its questions (a 
 and find-it tasks (the target clicked on the view: a star's image, a ring or an edge, judged as a
 shipped lesson's tasks are), its animation of the proper time, the order of the steps; undo and redo
 (Ctrl+Z, Ctrl+Shift+Z); save to a file, or a copy in the user's lesson folder (listed in the lesson
-chooser under "My lessons")."""
+chooser under "My lessons").
+
+Numbers are offered as placeholders, never typed: "Insert a number" lists every placeholder the
+chosen step's scene defines with its value now ({ring} 23.7°), "An image's angle: click it" puts the
+placeholder of the star image clicked on the view ({image.Sirius.1}) at the text's cursor, and a
+number question's answer may be one of them. "Check" shows ``relviz lessons check``'s report of the
+lesson as it would be saved (relviz.teaching.authoring.check_draft), as does every save."""
 
 from __future__ import annotations
 
@@ -16,6 +22,7 @@ import numpy as np
 from PySide6.QtCore import QStandardPaths, Qt
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
+    QComboBox,
     QDialog,
     QDialogButtonBox,
     QDoubleSpinBox,
@@ -26,6 +33,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QLineEdit,
     QListWidget,
+    QMenu,
     QPlainTextEdit,
     QPushButton,
     QSpinBox,
@@ -39,7 +47,15 @@ from relviz.scene import Scene
 from relviz.sky.catalog import load_star_catalogue
 from relviz.sky.labels import view_labels
 from relviz.sky.named import sky_objects
-from relviz.teaching.authoring import Draft, LessonEditor, file_name, my_lessons, my_lessons_folder
+from relviz.teaching.authoring import (
+    Draft,
+    LessonEditor,
+    check_draft,
+    file_name,
+    my_lessons,
+    my_lessons_folder,
+    placeholder_offers,
+)
 from relviz.teaching.lessons import Lesson, LessonError
 from relviz.teaching.questions import DEFAULT_TOLERANCE_PX, QuestionError, Task
 from relviz.view import View
@@ -142,14 +158,28 @@ class NumberQuestionDialog(AskDialog):
     """A numeric question: prompt, answer (a number or a placeholder such as {ring}), tolerance, unit,
     explanation."""
 
-    def __init__(self, add, parent=None):
+    def __init__(self, add, parent=None, offers: list[tuple[str, str]] = ()):
         super().__init__(self.tr("Add a number question"), add, parent)
         self.prompt = self.field(self.tr("Question"))
         self.answer = self.field(self.tr("Answer (a number or a placeholder)"))
+        self.offers = QComboBox()  # the step's placeholders: the answer follows the scene
+        self.offers.setAccessibleName(self.tr("A number of the scene as the answer"))
+        self.offers.addItem(self.tr("— or a number of the scene —"), "")
+        for name, value in offers:
+            self.offers.addItem(f"{name}  {value}", name)
+        self.offers.activated.connect(self._offer_chosen)
+        self.field(self.tr("Answer from the scene"), self.offers)
         self.tolerance = self.field(self.tr("Tolerance"))
         self.unit = self.field(self.tr("Unit"))
         self.explain = self.field(self.tr("Explanation"))
         self.finish_form()
+
+    def _offer_chosen(self, index: int) -> None:
+        name = self.offers.itemData(index)
+        if name:
+            self.answer.setText(name)
+            if not self.unit.text().strip() and self.offers.itemText(index).endswith("°"):
+                self.unit.setText("°")
 
     def table(self) -> dict:
         table = {"prompt": self.prompt.text(), "answer": answer_value(self.answer.text()),
@@ -258,9 +288,9 @@ class EditorPanel(QWidget):
         self.undo_button = self._button("↶  " + self.tr("Undo"), self.editor.undo)
         self.redo_button = self._button("↷  " + self.tr("Redo"), self.editor.redo)
         step_tools = QGridLayout()
-        for column, button in enumerate((self.update_button, self.up_button, self.down_button, self.duplicate_button,
-                                         self.delete_button)):
-            step_tools.addWidget(button, 0, column)
+        for place, button in enumerate((self.update_button, self.up_button, self.down_button, self.duplicate_button,
+                                        self.delete_button)):
+            step_tools.addWidget(button, place // 3, place % 3)
 
         self.step_title = QLineEdit()
         self.caption = QLineEdit()
@@ -276,18 +306,33 @@ class EditorPanel(QWidget):
         self.last_text_field: QLineEdit | QPlainTextEdit = self.text
         for field in (self.step_title, self.caption, self.text, self.teacher):
             field.installEventFilter(self)
+        self.numbers_menu = QMenu(self)
+        self.numbers_menu.aboutToShow.connect(self._offer_numbers)
+        self.numbers_button = QPushButton(self.tr("Insert a number"))
+        self.numbers_button.setToolTip(self.tr("A placeholder at the cursor: the number this step's scene gives, "
+                                               "never stale"))
+        self.numbers_button.setMenu(self.numbers_menu)
+        self.angle_button = self._button(self.tr("Image angle: click it"), lambda: self.pick("placeholder"))
+        self.angle_button.setToolTip(self.tr("Click a star's image on the view: the placeholder of its angle "
+                                             "from the centre goes to the cursor"))
         step_form = QFormLayout()
         step_form.addRow(self.tr("Step title"), self.step_title)
         step_form.addRow(self.tr("Caption"), self.caption)
         step_form.addRow(self.tr("Narration"), self.text)
         step_form.addRow(self.tr("Teacher note"), self.teacher)
+        numbers = QGridLayout()  # two columns at most: the panel stays narrow beside the view
+        numbers.addWidget(self.numbers_button, 0, 0)
+        numbers.addWidget(self.angle_button, 0, 1)
+        step_form.addRow(numbers)
 
         self.asked = QListWidget()
         self.asked.setAccessibleName(self.tr("Questions and find-it tasks of the step"))
         self.asked.setMaximumHeight(90)
         self.choice_button = self._button(self.tr("Choice question…"), self.ask_choice_question)
         self.number_button = self._button(self.tr("Number question…"), self.ask_number_question)
-        self.task_button = self._button(self.tr("Find-it task: click it on the view"), lambda: self.pick("task"))
+        self.task_button = self._button(self.tr("Find-it task: click it…"), lambda: self.pick("task"))
+        self.task_button.setToolTip(self.tr("Then click on the view what the student is to find: a star's image, "
+                                            "a ring or the silhouette's edge"))
         self.remove_asked_button = self._button(self.tr("Remove"), self.remove_asked)
         asking_tools = QGridLayout()
         asking_tools.addWidget(self.choice_button, 0, 0)
@@ -306,16 +351,24 @@ class EditorPanel(QWidget):
         self.animate_seconds.setAccessibleName(self.tr("Length of the animation in seconds"))
         self.animate_button = self._button(self.tr("Animate"), self.animate)
         self.no_animation_button = self._button(self.tr("Still"), lambda: self.editor.clear_animation(self.current))
-        animation = QHBoxLayout()
-        animation.addWidget(QLabel(self.tr("τ from now to")))
-        animation.addWidget(self.animate_to, stretch=1)
-        animation.addWidget(self.animate_seconds)
-        animation.addWidget(self.animate_button)
-        animation.addWidget(self.no_animation_button)
+        animation = QGridLayout()
+        animation.addWidget(QLabel(self.tr("τ from now to")), 0, 0)
+        animation.addWidget(self.animate_to, 0, 1)
+        animation.addWidget(self.animate_seconds, 0, 2)
+        animation.addWidget(self.animate_button, 1, 1)
+        animation.addWidget(self.no_animation_button, 1, 2)
 
         self.save_button = self._button(self.tr("Save…"), self.ask_save)
         self.copy_button = self._button(self.tr("Save a copy in my lessons"), self.save_copy)
-        self.present_button = self._button(self.tr("Open it as a lesson"), self.open_saved)
+        self.present_button = self._button(self.tr("Present it"), self.open_saved)
+        self.present_button.setToolTip(self.tr("Open the saved lesson in the lesson panel, as a student sees it"))
+        self.check_button = self._button(self.tr("Check"), self.check)
+        self.check_button.setToolTip(self.tr("What relviz lessons check says of the lesson as it would be saved"))
+        self.report = QPlainTextEdit()
+        self.report.setReadOnly(True)
+        self.report.setAccessibleName(self.tr("The check's report"))
+        self.report.setMaximumHeight(110)
+        self.report.hide()
         self.status = QLabel()
         self.status.setObjectName("editorStatus")
         self.status.setWordWrap(True)
@@ -323,9 +376,9 @@ class EditorPanel(QWidget):
         history = QHBoxLayout()
         history.addWidget(self.undo_button)
         history.addWidget(self.redo_button)
-        files = QHBoxLayout()
-        for button in (self.save_button, self.copy_button, self.present_button):
-            files.addWidget(button)
+        files = QGridLayout()
+        for index, button in enumerate((self.check_button, self.save_button, self.copy_button, self.present_button)):
+            files.addWidget(button, index // 2, index % 2)
 
         layout = QVBoxLayout(self)
         layout.addLayout(lesson_form)
@@ -340,6 +393,7 @@ class EditorPanel(QWidget):
         layout.addLayout(history)
         layout.addLayout(files)
         layout.addWidget(self.status)
+        layout.addWidget(self.report)
         self.refresh()
 
     def _button(self, text: str, slot) -> QPushButton:
@@ -376,14 +430,14 @@ class EditorPanel(QWidget):
         chosen = self.current >= 0
         for widget in (self.update_button, self.duplicate_button, self.delete_button, self.step_title, self.caption,
                        self.text, self.teacher, self.choice_button, self.number_button, self.task_button,
-                       self.animate_button, self.no_animation_button):
+                       self.animate_button, self.no_animation_button, self.numbers_button, self.angle_button):
             widget.setEnabled(chosen)
         self.up_button.setEnabled(self.current > 0)
         self.down_button.setEnabled(chosen and self.current < len(draft.steps) - 1)
         self.remove_asked_button.setEnabled(chosen and self.asked.count() > 0)
         self.undo_button.setEnabled(self.editor.can_undo)
         self.redo_button.setEnabled(self.editor.can_redo)
-        for button in (self.save_button, self.copy_button):
+        for button in (self.save_button, self.copy_button, self.check_button):
             button.setEnabled(bool(draft.steps))
         self.present_button.setEnabled(self.path is not None)
 
@@ -456,7 +510,28 @@ class EditorPanel(QWidget):
 
     def ask_number_question(self) -> NumberQuestionDialog:
         return self._open_dialog(NumberQuestionDialog(lambda table: self.editor.add_question(self.current, table),
-                                                      self))
+                                                      self, self.offers()))
+
+    @property
+    def language(self) -> str:
+        """The language the lesson's numbers are shown in: the lesson panel's."""
+        return getattr(self.window_.lesson_panel, "language", "en")
+
+    def offers(self) -> list[tuple[str, str]]:
+        """The chosen step's placeholders and their values now (relviz.teaching.authoring.placeholder_offers)."""
+        if self.current < 0:
+            return []
+        step = self.editor.draft.steps[self.current]
+        return placeholder_offers(step.scene, step.labels, self.language)
+
+    def _offer_numbers(self) -> None:
+        """The "Insert a number" menu: each placeholder of the step with its value; one chosen goes to
+        the cursor of the text field last written in."""
+        self.numbers_menu.clear()
+        for name, value in self.offers():
+            action = self.numbers_menu.addAction(f"{name}    {value}")
+            action.setData(name)
+            action.triggered.connect(lambda _checked=False, name=name: self.insert_placeholder(name))
 
     def ask_choice_question(self) -> ChoiceQuestionDialog:
         return self._open_dialog(ChoiceQuestionDialog(lambda table: self.editor.add_question(self.current, table),
@@ -520,7 +595,8 @@ class EditorPanel(QWidget):
             return None
         self.path = Path(path)
         self.refresh()
-        self.say(self.tr("Saved to {path}").format(path=path))
+        report = self.check()
+        self.say(self.tr("Saved to {path}").format(path=path) + " — " + report.summary())
         return lesson
 
     def save_copy(self) -> Lesson | None:
@@ -541,6 +617,16 @@ class EditorPanel(QWidget):
         path, _ = QFileDialog.getSaveFileName(self, self.tr("Save lesson"), start, self.tr("Lessons (*.toml)"))
         if path:
             self.save(path)
+
+    def check(self):
+        """``relviz lessons check``'s report of the lesson as it would be saved, one finding a line,
+        shown below the buttons (as plain text); the report."""
+        report = check_draft(self.editor.draft, self.path)
+        lines = [str(finding) for finding in report.findings] + [report.summary()]
+        self.report.setPlainText("\n".join(lines))
+        self.report.show()
+        self.say(report.summary())
+        return report
 
     def open_saved(self) -> None:
         """The saved lesson in the lesson panel, as a student will see it."""

@@ -113,7 +113,7 @@ class Draft:
             try:
                 lesson = Lesson.load(trial)
             except LessonError as error:
-                raise LessonError(str(path), error.message, error.step, error.field) from None
+                raise LessonError(str(path), error.message, error.step, error.field, error.line) from None
         return dataclasses.replace(lesson, path=path)
 
     def save(self, path: str | Path) -> Lesson:
@@ -352,6 +352,41 @@ class LessonEditor:
 
     def clear_animation(self, index: int) -> None:
         self._replace_step(index, animation=None)
+
+
+def placeholder_offers(scene: Scene, labels: tuple[str, ...] = (), language: str = "en") -> list[tuple[str, str]]:
+    """What the editor offers to write into a step's text: each placeholder this scene defines (the
+    names of relviz.teaching.check.placeholder_names, images of the objects the step labels) as
+    ``("{name}", its value as the student will read it)``, e.g. ``("{ring}", "23.7°")``."""
+    from relviz.scene import SceneError
+    from relviz.teaching.check import placeholder_names
+    from relviz.teaching.placeholders import PlaceholderError, resolve
+
+    offers = []
+    for name in placeholder_names(labels):
+        try:
+            offers.append((f"{{{name}}}", resolve(f"{{{name}}}", scene, language)))
+        except (PlaceholderError, SceneError, ValueError, ArithmeticError):  # not defined by this scene
+            continue
+    return offers
+
+
+def check_draft(draft: Draft, path: str | Path | None = None):
+    """``relviz lessons check`` of the lesson being written, as it would be saved (not rendered: the
+    window shows each step): a relviz.teaching.check.Report whose findings name ``path`` (default:
+    "the lesson being written"), their line in the file it saves, the step and the field."""
+    from relviz.teaching.check import check_lesson
+
+    source = str(path) if path is not None else "the lesson being written"
+    with tempfile.TemporaryDirectory() as folder:
+        trial = Path(folder) / (Path(path).name if path is not None else "lesson.toml")
+        trial.write_text(draft.to_toml(), encoding="utf-8")
+        report = check_lesson(trial)
+    report.source = source
+    report.findings = [dataclasses.replace(finding, source=source) for finding in report.findings]
+    if report.lesson is not None:
+        report.lesson = dataclasses.replace(report.lesson, path=Path(source))
+    return report
 
 
 def my_lessons_folder(data_folder: str | Path) -> Path:

@@ -256,12 +256,20 @@ def hand_written(text: str) -> Iterator[HandWritten]:
 
 
 def candidate_names(step: Step) -> list[str]:
-    """The placeholders a step's text could use: every name without a part to fill, the rings 1–2,
-    1 + z in each direction, and each labelled object's images of order 0–3."""
+    """The placeholders a step's text could use (:func:`placeholder_names` of its labels)."""
+    return placeholder_names(step.labels)
+
+
+def placeholder_names(labels: Sequence[str] = ()) -> list[str]:
+    """The placeholders a step labelling ``labels`` could use: every name without a part to fill, the
+    rings 1–2, 1 + z in each direction, and each labelled sky object's images of order 0–3."""
+    from relviz.sky.named import sky_objects
+
     names = [name for name in placeholders.PLACEHOLDERS if "<" not in name]
     names += [f"ring.{k}" for k in (1, 2)] + [f"ring.{k}.from_edge" for k in (1, 2, 3)]
     names += [f"one_plus_z.{where}" for where in ("centre", "ahead", "behind", "away")]
-    names += [f"image.{label}.{k}" for label in step.labels for k in range(4)]
+    objects = sky_objects() if labels else {}
+    names += [f"image.{label}.{k}" for label in labels if label in objects for k in range(4)]
     return names
 
 

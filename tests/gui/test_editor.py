@@ -12,10 +12,11 @@ from PySide6.QtTest import QTest
 
 from relviz.gui.editor import user_lessons_folder
 from relviz.sky.labels import einstein_ring
+from relviz.teaching.check import check_lesson
 from relviz.teaching.lessons import Lesson
 from relviz.teaching.questions import NO_BREAK
 
-from test_lesson_panel_questions import sirius_image_pixel
+from test_lesson_panel_questions import shown_text, sirius_image_pixel
 
 HIP_SIRIUS = 32349
 RENDER_SIZE = (96, 72)
@@ -54,7 +55,28 @@ def ring_angle(window) -> float:
     return low
 
 
+def offer(editor, name: str) -> str:
+    """Choose ``name`` in the editor's "Insert a number" menu (as it is about to show); the value it shows."""
+    editor.numbers_menu.aboutToShow.emit()
+    action = next(action for action in editor.numbers_menu.actions() if action.data() == name)
+    action.trigger()
+    return action.text().split(name, 1)[1].strip()
+
+
+def click_view(qtbot, window, point) -> None:
+    clicks = []
+    window.viewport.clicked.connect(lambda *args: clicks.append(args))
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, point)
+    qtbot.waitUntil(lambda: len(clicks) == 1)
+    window.viewport.clicked.disconnect()
+    window.viewport.clicked.connect(window._view_clicked)
+
+
 def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path, data_folder):
+    """Issue 25 must-show 1: fly, add steps, narration with placeholders offered by the editor (a
+    number of the scene from the menu, an image's angle by clicking it), a number question whose
+    answer is a placeholder, a find-it task by clicking Sirius's second image, checked and saved;
+    reopened, presented, answered and found; the file passes the check and renders as shown."""
     editor = window.editor_panel
     window.editor_action.trigger()
     assert window.editor_dock.isVisible()
@@ -72,23 +94,34 @@ def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path
 
     fly(window, "observer.r", "40")
     add_step("From afar")
-    QTest.keyClicks(editor.text, "The Einstein ring is {ring} from the centre.")
+    QTest.keyClicks(editor.text, "The Einstein ring is ")
+    ring_far = offer(editor, "{ring}")
+    QTest.keyClicks(editor.text, " from the centre.")
+    assert editor.text.toPlainText() == "The Einstein ring is {ring} from the centre."
+    assert ring_far == f"{ring_angle(window):.1f}°"
     fly(window, "observer.r", "25")
     add_step("Closer")
     QTest.keyClicks(editor.text, "Closer in, the ring is wider.")
     dialog = editor.ask_number_question()
     dialog.prompt.setText("How far from the centre is the Einstein ring, in degrees?")
-    dialog.answer.setText(f"{ring_angle(window):.3f}")
+    ring_index = dialog.offers.findData("{ring}")
+    assert dialog.offers.itemText(ring_index) == f"{{ring}}  {ring_angle(window):.1f}°"
+    dialog.offers.setCurrentIndex(ring_index)
+    dialog.offers.activated.emit(ring_index)
+    assert (dialog.answer.text(), dialog.unit.text()) == ("{ring}", "°")
     dialog.tolerance.setText("0.2")
-    dialog.unit.setText("°")
-    dialog.explain.setText("The ring is where φ∞ = 180°.")
+    dialog.explain.setText("The ring is where φ∞ = 180°: {ring} here.")
     dialog.accept()
     assert dialog.result() == dialog.DialogCode.Accepted, dialog.error.text()
-    fly(window, "camera.fov", "30")
+    fly(window, "camera.fov", "120")  # wide: the image below the hole in any 4:3 view too
     add_step("Sirius twice")
-    QTest.keyClicks(editor.text, "Sirius shows twice: once on each side of the hole.")
-    editor.task_button.click()
+    QTest.keyClicks(editor.text, "Sirius's second image is ")
+    editor.angle_button.click()
     second_image = sirius_image_pixel(window, 1)
+    click_view(qtbot, window, second_image)
+    QTest.keyClicks(editor.text, " from the centre.")
+    assert editor.text.toPlainText() == "Sirius's second image is {image.Sirius.1} from the centre."
+    editor.task_button.click()
     QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, second_image)
     qtbot.waitUntil(lambda: editor.dialog is not None and editor.dialog.windowTitle() == "Add a find-it task")
     task = editor.dialog
@@ -98,8 +131,13 @@ def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path
     task.explain.setText("Light that passed on the other side of the hole.")
     task.accept()
     assert [step.title for step in editor.editor.draft.steps] == ["From afar", "Closer", "Sirius twice"]
+    report = editor.check()  # the teacher's check, before saving
+    assert report.errors == [] and report.warnings == [], editor.report.toPlainText()
+    assert editor.report.toPlainText() == "the lesson being written: 3 steps, 0 errors, 0 warnings"
     path = tmp_path / "sirius.toml"
     assert editor.save(path) is not None, editor.status.text()
+    saved = check_lesson(path)
+    assert saved.errors == [] and saved.warnings == [], [str(finding) for finding in saved.findings]
 
     assert window.open_lesson(path)
     panel = window.lesson_panel
@@ -109,19 +147,42 @@ def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path
         panel.show_step(number)
         assert window.model.scene == shown[number].with_changes(title=lesson.title)
         assert np.array_equal(window.viewport.render_image(*RENDER_SIZE), rendered[number])
+    panel.show_step(0)
+    assert shown_text(panel.text) == f"The Einstein ring is {ring_far} from the centre."
     panel.show_step(1)
+    question = panel.lesson.steps[1].questions[0]
+    assert question.answer == round(ring_angle(window), 1)  # the scene's, rounded as {ring} is written
     box = panel.questions[0]
-    box.number.setText(f"{ring_angle(window):.2f}")
+    box.number.setText(f"{ring_angle(window) + 0.15:.2f}")  # within the tolerance
     box.check_button.click()
     assert box.outcome.text().startswith("✔"), box.outcome.text()
     panel.show_step(2)
-    clicks = []
-    window.viewport.clicked.connect(lambda *args: clicks.append(args))
-    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
-                     sirius_image_pixel(window, 1))
-    qtbot.waitUntil(lambda: len(clicks) == 1)
+    words = shown_text(panel.text)
+    assert words.startswith("Sirius's second image is ") and words.endswith("° from the centre.")
+    written = float(words.removeprefix("Sirius's second image is ").removesuffix("° from the centre."))
+    assert abs(written - sirius_image_angle(window, 1)) <= 0.05 + 1e-9  # written to 0.1°
+    click_view(qtbot, window, sirius_image_pixel(window, 1))
     assert panel.tasks[0].found
     assert panel.tasks[0].outcome.text().replace(NO_BREAK, " ").startswith("✔  Found it.")
+
+
+def sirius_image_angle(window, order: int) -> float:
+    """The angle (deg) from where the observer sees the hole's centre to Sirius's image of that order,
+    as tests/gui/test_lesson_panel_questions.py finds the image (physics/images.py, aberration as set)."""
+    from relviz.physics.images import image_directions, seen_velocity, to_observer
+    from relviz.physics.optics import E_R
+    from relviz.physics.rays import SKY
+    from relviz.sky.catalog import load_star_catalogue
+
+    view = window.model.view
+    catalogue = load_star_catalogue()
+    local = view.to_sky.T @ catalogue.directions[np.flatnonzero(catalogue.hip == HIP_SIRIUS)[0]]
+    n_p, found = image_directions(view.table.branch(SKY), local, order)
+    assert found[0]
+    velocity = seen_velocity(view.observer, view.scene.effects.aberration)
+    seen, centre = to_observer(n_p[0], velocity), to_observer(-E_R, velocity)
+    cosine = np.dot(seen, centre) / np.linalg.norm(seen) / np.linalg.norm(centre)
+    return float(np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))))
 
 
 def test_every_edit_in_the_window_undoes_with_ctrl_z(window, qtbot):

@@ -7,9 +7,17 @@ from __future__ import annotations
 import pytest
 
 from relviz.scene import Scene
-from relviz.teaching.authoring import Draft, LessonEditor, file_name, my_lessons, my_lessons_folder
+from relviz.teaching.authoring import (
+    Draft,
+    LessonEditor,
+    check_draft,
+    file_name,
+    my_lessons,
+    my_lessons_folder,
+    placeholder_offers,
+)
 from relviz.teaching.lessons import LessonError, lesson_names, load_lesson
-from relviz.teaching.placeholders import value
+from relviz.teaching.placeholders import resolve, value
 from relviz.teaching.questions import QuestionError
 
 HIP_SIRIUS = 32349
@@ -179,3 +187,34 @@ def test_my_lessons_folder_and_free_file_names(tmp_path):
     assert file_name("The silhouette, seen from r = 3 M!", folder).name == "the_silhouette_seen_from_r_3_m_2.toml"
     assert file_name("???", folder).name == "lesson.toml"
     assert my_lessons(folder) == [first]
+
+
+def test_the_editor_offers_each_placeholder_of_the_step_with_its_value_in_the_readers_language():
+    scene = Scene.from_dict({"observer": {"motion": "static", "r": 10.0}})
+    offers = dict(placeholder_offers(scene, ("Sirius",)))
+    assert offers["{r}"] == "10\u00a0M" and offers["{ring}"] == resolve("{ring}", scene)
+    assert abs(float(offers["{ring}"].rstrip("°")) - value("ring", scene)) <= 0.05 + 1e-12
+    assert {"{image.Sirius.0}", "{image.Sirius.1}"} <= set(offers)
+    assert "{period}" not in offers  # a static observer has no orbit: not offered
+    assert dict(placeholder_offers(scene, (), "fr"))["{ring}"] == offers["{ring}"].replace(".", ",")
+
+
+def test_the_check_of_the_lesson_being_written_names_it_its_line_step_and_field():
+    editor = LessonEditor()
+    editor.set_lesson(title="Ring", summary="S.")
+    scene = Scene.from_dict({"observer": {"motion": "static", "r": 10.0}})
+    editor.add_step(scene)
+    written = resolve("{ring}", scene)
+    editor.set_words(0, text=f"The ring is {written} from the centre.")
+    report = check_draft(editor.draft)
+    assert report.errors == [] and [(w.source, w.step, w.field) for w in report.warnings] == [
+        ("the lesson being written", 1, "text")]
+    assert f"'{written}' is written by hand: {{ring}} or {{ring.1}} gives it" in str(report.warnings[0])
+    line = report.warnings[0].line
+    assert f'text = "The ring is {written}' in editor.draft.to_toml().splitlines()[line - 1]
+    editor.set_words(0, text="The ring is {ring} from the centre.")
+    editor.add_task(0, {"prompt": "Click.", "find": "ring", "order": 8, "hint": "H.", "explain": "E."})
+    report = check_draft(editor.draft, "/somewhere/ring.toml")
+    assert [str(error).split(": error: ")[0] for error in report.errors] == [
+        f"/somewhere/ring.toml: line {report.errors[0].line}: step 1: task 1.find"]
+    assert "could never be found" in str(report.errors[0])
