@@ -43,6 +43,7 @@ from PySide6.QtWidgets import (
 
 from relviz.gui.controls import typed_number
 from relviz.render.stars import star_sprites
+from relviz.resources import resource_dir
 from relviz.scene import Scene
 from relviz.sky.catalog import load_star_catalogue
 from relviz.sky.labels import view_labels
@@ -57,6 +58,7 @@ from relviz.teaching.authoring import (
     placeholder_offers,
 )
 from relviz.teaching.lessons import Lesson, LessonError
+from relviz.teaching.placeholders import PlaceholderError, resolve
 from relviz.teaching.questions import DEFAULT_TOLERANCE_PX, QuestionError, Task
 from relviz.view import View
 
@@ -276,6 +278,8 @@ class EditorPanel(QWidget):
             self.addAction(action)
         self.add_button = self._button(self.tr("Add this view as a step") + f"  ({ADD_STEP_KEY})", self.add_view)
         self.add_button.setObjectName("primary")
+        self.adapt_button = self._button(self.tr("Start from the lesson shown"), self.adapt_shown)
+        self.adapt_button.setToolTip(self.tr("Its steps, words, questions and tasks, to adapt: saved as a new file"))
         self.update_button = self._button(self.tr("Take this view"), self.take_view)
         self.update_button.setToolTip(self.tr("The chosen step shows the view as it is now"))
         self.up_button = self._button("▲", lambda: self._move(-1))
@@ -382,8 +386,10 @@ class EditorPanel(QWidget):
 
         layout = QVBoxLayout(self)
         layout.addLayout(lesson_form)
+        layout.addWidget(self.adapt_button)
         layout.addWidget(self.add_button)
-        layout.addWidget(self.steps, stretch=1)
+        self.steps.setMaximumHeight(130)  # scrolls beyond 6 steps: the words below keep their room
+        layout.addWidget(self.steps)
         layout.addLayout(step_tools)
         layout.addLayout(step_form, stretch=2)
         layout.addWidget(QLabel(self.tr("Questions and find-it tasks")))
@@ -566,7 +572,15 @@ class EditorPanel(QWidget):
             self.say(self.tr("Nothing to find there: click closer to a star's image, a ring or an edge."))
             return
         if purpose == "placeholder":
-            self.insert_placeholder(placeholder_for(target))
+            name = placeholder_for(target)
+            try:
+                shown = resolve(name, self.window_.model.scene, self.language)
+            except PlaceholderError as error:  # a star the sky does not name: no placeholder for it
+                self.say(str(error))
+                return
+            self.insert_placeholder(name)
+            self.say(self.tr("{name} is {value} in this step's scene; it follows the scene when it changes.").format(
+                name=name, value=shown))
             return
         self._open_dialog(TaskDialog(target, lambda table: self.editor.add_task(self.current, table), self))
 
@@ -625,7 +639,8 @@ class EditorPanel(QWidget):
         lines = [str(finding) for finding in report.findings] + [report.summary()]
         self.report.setPlainText("\n".join(lines))
         self.report.show()
-        self.say(report.summary())
+        self.say(self.tr("Checked as it would be saved: {errors} errors, {warnings} warnings (below).").format(
+            errors=len(report.errors), warnings=len(report.warnings)))
         return report
 
     def open_saved(self) -> None:
@@ -634,7 +649,24 @@ class EditorPanel(QWidget):
             self.window_.open_lesson(self.path)
 
     def edit_lesson(self, lesson: Lesson) -> None:
-        """Write on from an existing lesson (its steps, words, questions and tasks)."""
+        """Write on from an existing lesson (its steps, words, questions and tasks); a shipped one is
+        saved as a new file, never over relviz's own."""
         self.editor.open(Draft.from_lesson(lesson))
-        self.path = lesson.path
+        shipped = lesson.path.resolve().parent == resource_dir("lessons").resolve()
+        self.path = None if shipped else lesson.path
         self._select(0)
+        self.refresh()
+
+    def adapt_shown(self) -> None:
+        """The lesson shown in the lesson panel, in English with its placeholders as written, to adapt."""
+        shown = self.window_.lesson_panel.lesson
+        if shown is None:
+            self.say(self.tr("No lesson is shown: choose one in the lesson panel first."))
+            return
+        try:
+            lesson = Lesson.load(shown.path)
+        except LessonError as error:
+            self.say(str(error))
+            return
+        self.edit_lesson(lesson)
+        self.say(self.tr("Writing on from {title}: save it as a file of your own.").format(title=lesson.title))

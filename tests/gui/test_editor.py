@@ -272,3 +272,17 @@ def test_a_task_that_cannot_be_found_never_blocks_the_steps_others(window, qtbot
     qtbot.waitUntil(lambda: len(clicks) == 1)
     assert second.found and not first.found
     assert panel.progress.is_found(panel.lesson.name, 0, 1) and not panel.progress.is_found(panel.lesson.name, 0, 0)
+
+
+def test_a_shipped_lesson_is_adapted_from_the_editor_and_saved_as_a_new_file(window, tmp_path):
+    editor = window.editor_panel
+    window.lesson_panel.show_lesson("00_welcome", 0)
+    editor.adapt_button.click()
+    shipped = Lesson.load("00_welcome")
+    assert [step.title for step in editor.editor.draft.steps] == [step.title for step in shipped.steps]
+    assert editor.path is None  # never saved over relviz's own lesson
+    editor.editor.set_words(0, title="My welcome")
+    saved = editor.save(tmp_path / "welcome.toml")
+    assert saved is not None and saved.steps[0].title == "My welcome"
+    assert [step.scene for step in saved.steps] == [step.scene for step in shipped.steps]
+    assert Lesson.load("00_welcome").steps[0].title == shipped.steps[0].title
