@@ -74,7 +74,7 @@ def main() -> int:
     editor.editor.set_lesson(title="Sirius behind the hole", summary="Fly in and find Sirius's second image.")
     scene = window.model.scene
     for r, fov, title, text in ((40.0, 90.0, "From afar", "The Einstein ring is {ring} from the centre."),
-                                (25.0, 90.0, "Closer", "Closer in, the ring is wider: {ring} now."),
+                                (25.0, 90.0, "Closer", "Closer in, the ring is wider: 26.3° now."),  # by hand: warned
                                 (25.0, 120.0, "Sirius twice", "Sirius's second image is {image.Sirius.1} from the "
                                                               "centre, on the far side of the hole.")):
         window.model.replace(scene.with_changes({"observer.r": r, "camera.fov": fov}))

@@ -639,8 +639,7 @@ class EditorPanel(QWidget):
         lines = [str(finding) for finding in report.findings] + [report.summary()]
         self.report.setPlainText("\n".join(lines))
         self.report.show()
-        self.say(self.tr("Checked as it would be saved: {errors} errors, {warnings} warnings (below).").format(
-            errors=len(report.errors), warnings=len(report.warnings)))
+        self.say(self.tr("Checked as it would be saved: the report is below."))
         return report
 
     def open_saved(self) -> None:
