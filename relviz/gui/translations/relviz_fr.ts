@@ -145,24 +145,57 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     </message>
 </context>
 <context>
+    <name>ChoiceQuestionDialog</name>
+    <message>
+        <location filename="../editor.py" line="196"/>
+        <source>Add a choice question</source>
+        <translation>Ajouter une question à choix</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="197"/>
+        <source>Question</source>
+        <translation>Question</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="198"/>
+        <source>Choices, one a line</source>
+        <translation>Les choix, un par ligne</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="199"/>
+        <source>The right choice (counted from 1)</source>
+        <translation>Le bon choix (compté à partir de 1)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="201"/>
+        <source>Why each is right or wrong, one a line</source>
+        <translation>Pourquoi chacun est juste ou faux, un par ligne</translation>
+    </message>
+</context>
+<context>
     <name>CommandLine</name>
     <message>
+        <location filename="../../cli.py" line="175"/>
         <source>{count} steps</source>
         <translation>{count} étapes</translation>
     </message>
     <message>
+        <location filename="../../cli.py" line="262"/>
         <source>wrote {path}</source>
         <translation>{path} écrit</translation>
     </message>
     <message>
+        <location filename="../../cli.py" line="261"/>
         <source>wrote {path} (with answers)</source>
         <translation>{path} écrit (avec les réponses)</translation>
     </message>
     <message>
+        <location filename="../../cli.py" line="228"/>
         <source>{name}: no such lesson; the lessons: {names}</source>
         <translation>{name}&#xa0;: aucune leçon de ce nom&#xa0;; les leçons&#xa0;: {names}</translation>
     </message>
     <message>
+        <location filename="../../cli.py" line="227"/>
         <source>{name}: names several lessons: {names}</source>
         <translation>{name}&#xa0;: plusieurs leçons commencent ainsi&#xa0;: {names}</translation>
     </message>
@@ -213,6 +246,300 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <location filename="../plots.py" line="105"/>
         <source>look angle ψ (°)</source>
         <translation>angle de visée ψ (°)</translation>
+    </message>
+</context>
+<context>
+    <name>EditorPanel</name>
+    <message>
+        <location filename="../editor.py" line="261"/>
+        <source>Lesson title</source>
+        <translation>Titre de la leçon</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="262"/>
+        <source>Summary</source>
+        <translation>Résumé</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="265"/>
+        <source>Steps of the lesson being written</source>
+        <translation>Étapes de la leçon en cours d&apos;écriture</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="267"/>
+        <location filename="../editor.py" line="279"/>
+        <source>Add this view as a step</source>
+        <translation>Ajouter cette vue comme étape</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="270"/>
+        <location filename="../editor.py" line="292"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="273"/>
+        <location filename="../editor.py" line="293"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="281"/>
+        <source>Start from the lesson shown</source>
+        <translation>Partir de la leçon affichée</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="282"/>
+        <source>Its steps, words, questions and tasks, to adapt: saved as a new file</source>
+        <translation>Ses étapes, textes, questions et tâches, à adapter&#xa0;: enregistrée dans un nouveau fichier</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="283"/>
+        <source>Take this view</source>
+        <translation>Prendre cette vue</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="284"/>
+        <source>The chosen step shows the view as it is now</source>
+        <translation>L&apos;étape choisie montre la vue telle qu&apos;elle est maintenant</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="286"/>
+        <source>Move the step up</source>
+        <translation>Monter l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="288"/>
+        <source>Move the step down</source>
+        <translation>Descendre l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="289"/>
+        <source>Duplicate</source>
+        <translation>Dupliquer</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="291"/>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="302"/>
+        <location filename="../editor.py" line="325"/>
+        <source>Narration</source>
+        <translation>Récit</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="304"/>
+        <location filename="../editor.py" line="326"/>
+        <source>Teacher note</source>
+        <translation>Note pour l&apos;enseignant</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="315"/>
+        <source>Insert a number</source>
+        <translation>Insérer un nombre</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="316"/>
+        <source>A placeholder at the cursor: the number this step&apos;s scene gives, never stale</source>
+        <translation>Un paramètre au curseur&#xa0;: le nombre que donne la scène de l&apos;étape, jamais périmé</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="319"/>
+        <source>Image angle: click it</source>
+        <translation>Angle d&apos;une image&#xa0;: cliquez-la</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="320"/>
+        <source>Click a star&apos;s image on the view: the placeholder of its angle from the centre goes to the cursor</source>
+        <translation>Cliquez l&apos;image d&apos;une étoile sur la vue&#xa0;: le paramètre de son angle au centre va au curseur</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="323"/>
+        <source>Step title</source>
+        <translation>Titre de l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="324"/>
+        <source>Caption</source>
+        <translation>Légende</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="333"/>
+        <source>Questions and find-it tasks of the step</source>
+        <translation>Questions et tâches à trouver de l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="335"/>
+        <source>Choice question…</source>
+        <translation>Question à choix…</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="336"/>
+        <source>Number question…</source>
+        <translation>Question numérique…</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="337"/>
+        <source>Find-it task: click it…</source>
+        <translation>Tâche à trouver&#xa0;: cliquez-la…</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="338"/>
+        <source>Then click on the view what the student is to find: a star&apos;s image, a ring or the silhouette&apos;s edge</source>
+        <translation>Puis cliquez sur la vue ce que l&apos;élève doit trouver&#xa0;: l&apos;image d&apos;une étoile, un anneau ou le bord de la silhouette</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="340"/>
+        <source>Remove</source>
+        <translation>Retirer</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="350"/>
+        <source>Proper time at the end of the animation</source>
+        <translation>Temps propre à la fin de l&apos;animation</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="355"/>
+        <source>Length of the animation in seconds</source>
+        <translation>Durée de l&apos;animation en secondes</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="356"/>
+        <source>Animate</source>
+        <translation>Animer</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="357"/>
+        <source>Still</source>
+        <translation>Fixe</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="359"/>
+        <source>τ from now to</source>
+        <translation>τ d&apos;ici à</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="365"/>
+        <source>Save…</source>
+        <translation>Enregistrer…</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="366"/>
+        <source>Save a copy in my lessons</source>
+        <translation>Enregistrer une copie dans mes leçons</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="367"/>
+        <source>Present it</source>
+        <translation>La présenter</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="368"/>
+        <source>Open the saved lesson in the lesson panel, as a student sees it</source>
+        <translation>Ouvrir la leçon enregistrée dans le panneau des leçons, comme un élève la voit</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="369"/>
+        <source>Check</source>
+        <translation>Contrôler</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="370"/>
+        <source>What relviz lessons check says of the lesson as it would be saved</source>
+        <translation>Ce que relviz lessons check dit de la leçon telle qu&apos;elle serait enregistrée</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="373"/>
+        <source>The check&apos;s report</source>
+        <translation>Le rapport de la vérification</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="395"/>
+        <source>Questions and find-it tasks</source>
+        <translation>Questions et tâches à trouver</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="431"/>
+        <source>{number}. {title}</source>
+        <translation>{number}. {title}</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="461"/>
+        <source>Number</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="461"/>
+        <source>Choice</source>
+        <translation>Choix</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="464"/>
+        <source>Find it: {prompt}</source>
+        <translation>À trouver&#xa0;: {prompt}</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="503"/>
+        <source>Step {number} added: write its narration.</source>
+        <translation>Étape {number} ajoutée&#xa0;: écrivez son récit.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="563"/>
+        <source>Click on the view: a star&apos;s image, a ring or the silhouette&apos;s edge.</source>
+        <translation>Cliquez sur la vue&#xa0;: l&apos;image d&apos;une étoile, un anneau ou le bord de la silhouette.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="564"/>
+        <source>Click on a star&apos;s image in the view: its angle from the centre goes into the text.</source>
+        <translation>Cliquez l&apos;image d&apos;une étoile dans la vue&#xa0;: son angle au centre va dans le texte.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="572"/>
+        <source>Nothing to find there: click closer to a star&apos;s image, a ring or an edge.</source>
+        <translation>Rien à trouver là&#xa0;: cliquez plus près de l&apos;image d&apos;une étoile, d&apos;un anneau ou d&apos;un bord.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="582"/>
+        <source>{name} is {value} in this step&apos;s scene; it follows the scene when it changes.</source>
+        <translation>{name} vaut {value} dans la scène de l&apos;étape&#xa0;; il suit la scène quand elle change.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="608"/>
+        <location filename="../editor.py" line="622"/>
+        <source>Could not write {path}: {error}</source>
+        <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="613"/>
+        <source>Saved to {path}</source>
+        <translation>Enregistrée dans {path}</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="631"/>
+        <source>Save lesson</source>
+        <translation>Enregistrer la leçon</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="631"/>
+        <source>Lessons (*.toml)</source>
+        <translation>Leçons (*.toml)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="642"/>
+        <source>Checked as it would be saved: the report is below.</source>
+        <translation>Vérifiée telle qu&apos;elle serait enregistrée&#xa0;: le rapport est ci-dessous.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="663"/>
+        <source>No lesson is shown: choose one in the lesson panel first.</source>
+        <translation>Aucune leçon n&apos;est affichée&#xa0;: choisissez-en une dans le panneau des leçons.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="671"/>
+        <source>Writing on from {title}: save it as a file of your own.</source>
+        <translation>À partir de {title}&#xa0;: enregistrez-la dans un fichier à vous.</translation>
     </message>
 </context>
 <context>
@@ -749,7 +1076,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>KeysHelp</name>
     <message>
-        <location filename="../window.py" line="179"/>
+        <location filename="../window.py" line="193"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
@@ -757,167 +1084,172 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>LessonPanel</name>
     <message>
-        <location filename="../lesson_panel.py" line="263"/>
+        <location filename="../lesson_panel.py" line="267"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="264"/>
+        <location filename="../lesson_panel.py" line="268"/>
         <source>Choose a lesson; it opens where you left it</source>
         <translation>Choisissez une leçon&#xa0;; elle s&apos;ouvre là où vous l&apos;avez laissée</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="268"/>
+        <location filename="../lesson_panel.py" line="272"/>
         <source>Choose a lesson</source>
         <translation>Choisissez une leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="277"/>
+        <location filename="../lesson_panel.py" line="280"/>
         <source>Step text</source>
         <translation>Texte de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="280"/>
+        <location filename="../lesson_panel.py" line="283"/>
         <source>Glossary entry</source>
         <translation>Entrée du glossaire</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="283"/>
+        <location filename="../lesson_panel.py" line="286"/>
         <source>Teacher note</source>
         <translation>Note pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="285"/>
+        <location filename="../lesson_panel.py" line="288"/>
         <source>Progress in this lesson</source>
         <translation>Progression dans cette leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="294"/>
+        <location filename="../lesson_panel.py" line="297"/>
         <source>Text</source>
         <translation>Texte</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="295"/>
+        <location filename="../lesson_panel.py" line="298"/>
         <source>Questions</source>
         <translation>Questions</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="296"/>
+        <location filename="../lesson_panel.py" line="299"/>
         <source>Teacher</source>
         <translation>Enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="298"/>
+        <location filename="../lesson_panel.py" line="301"/>
         <source>Step text, questions and teacher notes</source>
         <translation>Texte de l&apos;étape, questions et notes pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="299"/>
+        <location filename="../lesson_panel.py" line="302"/>
         <source>Previous</source>
         <translation>Précédente</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="299"/>
+        <location filename="../lesson_panel.py" line="302"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="301"/>
+        <location filename="../lesson_panel.py" line="304"/>
         <source>Next</source>
         <translation>Suivante</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="301"/>
+        <location filename="../lesson_panel.py" line="304"/>
         <source>Next step</source>
         <translation>Étape suivante</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="304"/>
+        <location filename="../lesson_panel.py" line="307"/>
         <source>Play the step&apos;s animation</source>
         <translation>Lancer l&apos;animation de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="308"/>
+        <location filename="../lesson_panel.py" line="311"/>
         <source>Restart this step from its start</source>
         <translation>Reprendre cette étape depuis son début</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="309"/>
+        <location filename="../lesson_panel.py" line="312"/>
         <source>Restart step</source>
         <translation>Reprendre l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="312"/>
+        <location filename="../lesson_panel.py" line="315"/>
         <source>Teacher notes</source>
         <translation>Notes pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="315"/>
+        <location filename="../lesson_panel.py" line="318"/>
         <source>Reset progress (forget every answer, task and step done)</source>
         <translation>Remettre à zéro la progression (oublier réponses, tâches et étapes faites)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="319"/>
+        <location filename="../lesson_panel.py" line="322"/>
         <source>More: teacher notes, reset progress</source>
         <translation>Plus&#xa0;: notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="320"/>
+        <location filename="../lesson_panel.py" line="323"/>
         <source>Teacher notes, reset progress</source>
         <translation>Notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="347"/>
+        <location filename="../lesson_panel.py" line="350"/>
         <source>Step {number} of {count}:  {title}</source>
         <translation>Étape {number} sur {count}&#xa0;:  {title}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="354"/>
+        <location filename="../lesson_panel.py" line="357"/>
         <source>{name} (cannot be read)</source>
         <translation>{name} (illisible)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="383"/>
+        <location filename="../lesson_panel.py" line="366"/>
+        <source>My lessons</source>
+        <translation>Mes leçons</translation>
+    </message>
+    <message>
+        <location filename="../lesson_panel.py" line="421"/>
         <source>No lesson</source>
         <translation>Aucune leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="398"/>
+        <location filename="../lesson_panel.py" line="436"/>
         <source>This lesson cannot be read</source>
         <translation>Cette leçon ne peut pas être lue</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="434"/>
+        <location filename="../lesson_panel.py" line="472"/>
         <source>{lesson}, step {number} of {count}: {title}.</source>
         <translation>{lesson}, étape {number} sur {count}&#xa0;: {title}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="440"/>
+        <location filename="../lesson_panel.py" line="478"/>
         <source>Predict first: answer the question below. The step&apos;s view and its text follow your answer.</source>
         <translation>Prédisez d&apos;abord&#xa0;: répondez à la question ci-dessous. La vue de l&apos;étape et son texte suivront votre réponse.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="445"/>
+        <location filename="../lesson_panel.py" line="483"/>
         <source>No teacher note for this step.</source>
         <translation>Pas de note pour l&apos;enseignant à cette étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="521"/>
+        <location filename="../lesson_panel.py" line="560"/>
         <source>Questions ({count})</source>
         <translation>Questions ({count})</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="544"/>
+        <location filename="../lesson_panel.py" line="583"/>
         <source>Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} questions, {found} of {tasks} tasks.</source>
         <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="566"/>
+        <location filename="../lesson_panel.py" line="605"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="567"/>
+        <location filename="../lesson_panel.py" line="606"/>
         <source>Play ({seconds} s)</source>
         <translation>Lecture ({seconds}&#xa0;s)</translation>
     </message>
@@ -925,311 +1257,386 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="73"/>
+        <location filename="../window.py" line="75"/>
         <source>Play / pause the step&apos;s animation (proper time where it has none)</source>
         <translation>Lecture / pause de l&apos;animation de l&apos;étape (le temps propre si elle n&apos;en a pas)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="75"/>
+        <location filename="../window.py" line="77"/>
         <source>{effect} on / off</source>
         <translation>{effect}&#xa0;: activer / désactiver</translation>
     </message>
     <message>
-        <location filename="../window.py" line="77"/>
+        <location filename="../window.py" line="79"/>
         <source>All effects off</source>
         <translation>Désactiver tous les effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="78"/>
+        <location filename="../window.py" line="80"/>
         <source>Next effect</source>
         <translation>Effet suivant</translation>
     </message>
     <message>
-        <location filename="../window.py" line="79"/>
+        <location filename="../window.py" line="81"/>
         <source>Divide the view: without / with the effect switched on last</source>
         <translation>Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
     </message>
     <message>
-        <location filename="../window.py" line="81"/>
+        <location filename="../window.py" line="83"/>
         <source>Labels: names at each image, silhouette, Einstein ring, angle scale</source>
         <translation>Étiquettes&#xa0;: noms sur chaque image, silhouette, anneau d&apos;Einstein, échelle des angles</translation>
     </message>
     <message>
-        <location filename="../window.py" line="83"/>
+        <location filename="../window.py" line="85"/>
         <source>Larger caption and panel text</source>
         <translation>Légende et texte des panneaux plus grands</translation>
     </message>
     <message>
-        <location filename="../window.py" line="84"/>
+        <location filename="../window.py" line="86"/>
         <source>Smaller caption and panel text</source>
         <translation>Légende et texte des panneaux plus petits</translation>
     </message>
     <message>
-        <location filename="../window.py" line="85"/>
+        <location filename="../window.py" line="87"/>
         <source>Restart the step</source>
         <translation>Recommencer l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../window.py" line="86"/>
+        <location filename="../window.py" line="88"/>
         <source>Next step</source>
         <translation>Étape suivante</translation>
     </message>
     <message>
-        <location filename="../window.py" line="87"/>
+        <location filename="../window.py" line="89"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../window.py" line="88"/>
+        <location filename="../window.py" line="90"/>
         <source>Caption and effect strip on / off</source>
         <translation>Afficher / masquer la légende et le bandeau des effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="89"/>
+        <location filename="../window.py" line="91"/>
         <source>Blank screen</source>
         <translation>Écran noir</translation>
     </message>
     <message>
-        <location filename="../window.py" line="90"/>
+        <location filename="../window.py" line="92"/>
         <source>Leave the presentation</source>
         <translation>Quitter la présentation</translation>
     </message>
     <message>
-        <location filename="../window.py" line="92"/>
+        <location filename="../window.py" line="94"/>
         <source>Play / pause proper time (while presenting: the next step)</source>
         <translation>Lecture / pause du temps propre (en présentation&#xa0;: l&apos;étape suivante)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="94"/>
+        <location filename="../window.py" line="96"/>
         <source>Hide / show the panels</source>
         <translation>Masquer / afficher les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="95"/>
+        <location filename="../window.py" line="97"/>
         <source>Present</source>
         <translation>Présenter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="96"/>
+        <location filename="../window.py" line="98"/>
         <source>Presenter&apos;s notes: the step&apos;s full text in a window</source>
         <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="119"/>
+        <location filename="../window.py" line="121"/>
         <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
         <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="121"/>
+        <location filename="../window.py" line="123"/>
         <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
         <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
     </message>
     <message>
-        <location filename="../window.py" line="355"/>
+        <location filename="../window.py" line="369"/>
         <source>Move the mouse over the view to read where its light comes from.</source>
         <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="372"/>
+        <location filename="../window.py" line="386"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="373"/>
+        <location filename="../window.py" line="387"/>
         <source>Effects</source>
         <translation>Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="374"/>
+        <location filename="../window.py" line="388"/>
         <source>Observer</source>
         <translation>Observateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="375"/>
+        <location filename="../window.py" line="389"/>
         <source>Plots</source>
         <translation>Tracés</translation>
     </message>
     <message>
-        <location filename="../window.py" line="414"/>
+        <location filename="../window.py" line="402"/>
+        <source>Write a lesson</source>
+        <translation>Écrire une leçon</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="434"/>
         <source>Choose a lesson above, or open a scene from the File menu.</source>
         <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="642"/>
+        <location filename="../window.py" line="663"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../window.py" line="644"/>
+        <location filename="../window.py" line="665"/>
         <source>&amp;Open scene (TOML or PNG)...</source>
         <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="645"/>
+        <location filename="../window.py" line="666"/>
+        <source>Open &amp;lesson...</source>
+        <translation>Ouvrir une &amp;leçon...</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="667"/>
         <source>&amp;Save scene...</source>
         <translation>&amp;Enregistrer la scène…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="646"/>
+        <location filename="../window.py" line="668"/>
         <source>&amp;Export view (PNG)...</source>
         <translation>E&amp;xporter la vue (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="647"/>
+        <location filename="../window.py" line="669"/>
         <source>Export effect &amp;panel (PNG)...</source>
         <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="653"/>
+        <location filename="../window.py" line="675"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="656"/>
+        <location filename="../window.py" line="678"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../window.py" line="661"/>
+        <location filename="../window.py" line="683"/>
         <source>Play / pause proper time</source>
         <translation>Lecture / pause du temps propre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="667"/>
+        <location filename="../window.py" line="689"/>
         <source>&amp;Panels</source>
         <translation>&amp;Panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="671"/>
+        <location filename="../window.py" line="693"/>
         <source>Hide / show all panels</source>
         <translation>Masquer / afficher tous les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="677"/>
+        <location filename="../window.py" line="699"/>
         <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
         <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="682"/>
+        <location filename="../window.py" line="705"/>
+        <source>&amp;Write a lesson (record steps from the view)</source>
+        <translation>É&amp;crire une leçon (enregistrer des étapes depuis la vue)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="711"/>
         <source>&amp;Present (view full screen, caption)</source>
         <translation>P&amp;résenter (vue en plein écran, légende)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="695"/>
+        <location filename="../window.py" line="724"/>
         <source>E&amp;ffects</source>
         <translation>&amp;Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="707"/>
+        <location filename="../window.py" line="736"/>
         <source>&amp;Help</source>
         <translation>A&amp;ide</translation>
     </message>
     <message>
-        <location filename="../window.py" line="709"/>
+        <location filename="../window.py" line="738"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
     <message>
-        <location filename="../window.py" line="710"/>
-        <location filename="../window.py" line="711"/>
+        <location filename="../window.py" line="739"/>
+        <location filename="../window.py" line="740"/>
         <source>About relviz</source>
         <translation>À propos de relviz</translation>
     </message>
     <message>
-        <location filename="../window.py" line="715"/>
+        <location filename="../window.py" line="744"/>
         <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
         <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
     </message>
     <message>
-        <location filename="../window.py" line="730"/>
+        <location filename="../window.py" line="759"/>
+        <location filename="../window.py" line="780"/>
         <source>{path}: cannot open: {error}</source>
         <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="732"/>
+        <location filename="../window.py" line="761"/>
         <source>This scene comes from {file}. Choose a lesson above to start one.</source>
         <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="734"/>
+        <location filename="../window.py" line="763"/>
+        <location filename="../window.py" line="782"/>
         <source>Opened {path}</source>
         <translation>Scène ouverte&#xa0;: {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="739"/>
+        <location filename="../window.py" line="809"/>
         <source>Saved the scene to {path}</source>
         <translation>Scène enregistrée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="745"/>
+        <location filename="../window.py" line="815"/>
         <source>Exported the view to {path}</source>
         <translation>Vue exportée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="759"/>
+        <location filename="../window.py" line="829"/>
         <source>Exported the effect panel to {path}</source>
         <translation>Panneau d&apos;effets exporté dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="762"/>
+        <location filename="../window.py" line="832"/>
         <source>Open scene</source>
         <translation>Ouvrir une scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="763"/>
+        <location filename="../window.py" line="833"/>
         <source>Scenes (*.toml *.png);;All files (*)</source>
         <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="768"/>
+        <location filename="../window.py" line="838"/>
+        <source>Open lesson</source>
+        <translation>Ouvrir une leçon</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="838"/>
+        <source>Lessons (*.toml);;All files (*)</source>
+        <translation>Leçons (*.toml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="843"/>
         <source>Save scene</source>
         <translation>Enregistrer la scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="768"/>
+        <location filename="../window.py" line="843"/>
         <source>Scenes (*.toml)</source>
         <translation>Scènes (*.toml)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="773"/>
+        <location filename="../window.py" line="848"/>
         <source>Export view</source>
         <translation>Exporter la vue</translation>
     </message>
     <message>
-        <location filename="../window.py" line="773"/>
-        <location filename="../window.py" line="782"/>
+        <location filename="../window.py" line="848"/>
+        <location filename="../window.py" line="857"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="781"/>
+        <location filename="../window.py" line="856"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="791"/>
+        <location filename="../window.py" line="866"/>
         <source>Could not write {path}: {error}</source>
         <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="819"/>
+        <location filename="../window.py" line="894"/>
         <source>full quality</source>
         <translation>pleine qualité</translation>
     </message>
     <message>
-        <location filename="../window.py" line="819"/>
+        <location filename="../window.py" line="894"/>
         <source>preview at {percent}% resolution</source>
         <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
     </message>
     <message>
-        <location filename="../window.py" line="821"/>
+        <location filename="../window.py" line="896"/>
         <source>{width}×{height}  {quality}  {milliseconds} ms</source>
         <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
     </message>
     <message>
-        <location filename="../window.py" line="823"/>
+        <location filename="../window.py" line="898"/>
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
+    </message>
+</context>
+<context>
+    <name>NumberQuestionDialog</name>
+    <message>
+        <location filename="../editor.py" line="164"/>
+        <source>Add a number question</source>
+        <translation>Ajouter une question numérique</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="165"/>
+        <source>Question</source>
+        <translation>Question</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="166"/>
+        <source>Answer (a number or a placeholder)</source>
+        <translation>Réponse (un nombre ou un paramètre)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="168"/>
+        <source>A number of the scene as the answer</source>
+        <translation>Un nombre de la scène comme réponse</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="169"/>
+        <source>— or a number of the scene —</source>
+        <translation>— ou un nombre de la scène —</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="173"/>
+        <source>Answer from the scene</source>
+        <translation>Réponse tirée de la scène</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="174"/>
+        <source>Tolerance</source>
+        <translation>Tolérance</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="175"/>
+        <source>Unit</source>
+        <translation>Unité</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="176"/>
+        <source>Explanation</source>
+        <translation>Explication</translation>
     </message>
 </context>
 <context>
@@ -1332,27 +1739,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PanelExportDialog</name>
     <message>
-        <location filename="../window.py" line="154"/>
+        <location filename="../window.py" line="168"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="161"/>
+        <location filename="../window.py" line="175"/>
         <source>The view with the effects added one at a time, in teaching order.</source>
         <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="164"/>
+        <location filename="../window.py" line="178"/>
         <source>width of each view (px)</source>
         <translation>largeur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="165"/>
+        <location filename="../window.py" line="179"/>
         <source>height of each view (px)</source>
         <translation>hauteur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="166"/>
+        <location filename="../window.py" line="180"/>
         <source>columns</source>
         <translation>colonnes</translation>
     </message>
@@ -1386,12 +1793,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PresenterNotes</name>
     <message>
-        <location filename="../window.py" line="214"/>
+        <location filename="../window.py" line="228"/>
         <source>Presenter&apos;s notes</source>
         <translation>Notes du présentateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="233"/>
+        <location filename="../window.py" line="247"/>
         <source>Teacher: {note}</source>
         <translation>Pour l&apos;enseignant&#xa0;: {note}</translation>
     </message>
@@ -1399,47 +1806,47 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>QuestionBox</name>
     <message>
-        <location filename="../lesson_panel.py" line="173"/>
+        <location filename="../lesson_panel.py" line="174"/>
         <source>Question {number}. {prompt}</source>
         <translation>Question {number}. {prompt}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="181"/>
+        <location filename="../lesson_panel.py" line="182"/>
         <source>a number in {unit}</source>
         <translation>un nombre en {unit}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="182"/>
+        <location filename="../lesson_panel.py" line="183"/>
         <source>a number</source>
         <translation>un nombre</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="183"/>
+        <location filename="../lesson_panel.py" line="184"/>
         <source>Answer to question {number}</source>
         <translation>Réponse à la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="191"/>
+        <location filename="../lesson_panel.py" line="194"/>
         <source>Question {number}, answer {letter}: {choice}</source>
         <translation>Question {number}, réponse {letter}&#xa0;: {choice}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="198"/>
+        <location filename="../lesson_panel.py" line="201"/>
         <source>Check</source>
         <translation>Vérifier</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="199"/>
+        <location filename="../lesson_panel.py" line="202"/>
         <source>Check the answer to question {number}</source>
         <translation>Vérifier la réponse à la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="205"/>
+        <location filename="../lesson_panel.py" line="208"/>
         <source>Outcome of question {number}</source>
         <translation>Résultat de la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="209"/>
+        <location filename="../lesson_panel.py" line="212"/>
         <source>Answered before: {answer}.</source>
         <translation>Déjà répondu&#xa0;: {answer}.</translation>
     </message>
@@ -1515,54 +1922,67 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>SceneError</name>
     <message>
+        <location filename="../../scene/fields.py" line="36"/>
         <source>a static observer needs r &gt; {horizon}: nothing stays at rest on or inside the horizon (got {value})</source>
         <translation>un observateur statique exige r &gt; {horizon}&#xa0;: rien ne peut rester immobile sur l&apos;horizon ni à l&apos;intérieur (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="38"/>
         <source>must be &gt; 2: nothing can be at rest on or inside the horizon (got {value})</source>
         <translation>doit être &gt; 2&#xa0;: rien ne peut rester immobile sur l&apos;horizon ni à l&apos;intérieur (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="39"/>
         <source>circular orbits need r &gt; 3 (timelike only outside the photon sphere; stable for r ≥ 6) (got {value})</source>
         <translation>une orbite circulaire exige r &gt; 3 (possible seulement hors de la sphère des photons&#xa0;; stable pour r ≥ 6) (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="41"/>
         <source>must be &gt; 3: no orbit from infinity turns at r ≤ 3 (got {value})</source>
         <translation>doit être &gt; 3&#xa0;: aucune orbite venue de l&apos;infini ne fait demi-tour en r ≤ 3 (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="42"/>
         <source>must lie in (0, 1) (got {value})</source>
         <translation>doit être dans ]0&#xa0;; 1[ (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="43"/>
         <source>must satisfy 0 ≤ v &lt; 1 (got {value})</source>
         <translation>doit vérifier 0 ≤ v &lt; 1 (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="44"/>
         <source>must be &gt; 0 (got {value})</source>
         <translation>doit être &gt; 0 (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="29"/>
         <source>must be in {allowed} (got {value})</source>
         <translation>doit être dans {allowed} (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="30"/>
         <source>must be a finite number (got {value})</source>
         <translation>doit être un nombre fini (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="31"/>
         <source>expected a number, got {value}</source>
         <translation>un nombre est attendu (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="32"/>
         <source>expected an integer, got {value}</source>
         <translation>un nombre entier est attendu (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="33"/>
         <source>expected true or false, got {value}</source>
         <translation>vrai ou faux est attendu (valeur donnée&#xa0;: {value})</translation>
     </message>
     <message>
+        <location filename="../../scene/fields.py" line="34"/>
         <source>{value} is not one of {allowed}</source>
         <translation>{value} n&apos;est pas l&apos;une des valeurs {allowed}</translation>
     </message>
@@ -1608,19 +2028,67 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>TaskBox</name>
     <message>
-        <location filename="../lesson_panel.py" line="227"/>
+        <location filename="../lesson_panel.py" line="230"/>
         <source>Find it {number}. {prompt} (click on the view)</source>
         <translation>À trouver {number}. {prompt} (cliquez sur la vue)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="231"/>
+        <location filename="../lesson_panel.py" line="234"/>
         <source>Found before.</source>
         <translation>Déjà trouvé.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="232"/>
+        <location filename="../lesson_panel.py" line="235"/>
         <source>Outcome of find-it task {number}</source>
         <translation>Résultat de la recherche {number}</translation>
+    </message>
+</context>
+<context>
+    <name>TaskDialog</name>
+    <message>
+        <location filename="../editor.py" line="216"/>
+        <source>Add a find-it task</source>
+        <translation>Ajouter une tâche à trouver</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="218"/>
+        <source>Task</source>
+        <translation>Tâche</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="219"/>
+        <source>Hint (after a wrong click)</source>
+        <translation>Indice (après un clic faux)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="220"/>
+        <source>Explanation (once found)</source>
+        <translation>Explication (une fois trouvée)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="221"/>
+        <source>Tolerance (pixels)</source>
+        <translation>Tolérance (pixels)</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="229"/>
+        <source>Click on image {number} of {star}.</source>
+        <translation>Cliquez sur l&apos;image {number} de {star}.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="232"/>
+        <source>Click on the Einstein ring.</source>
+        <translation>Cliquez sur l&apos;anneau d&apos;Einstein.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="233"/>
+        <source>Click on the ring of the point behind you.</source>
+        <translation>Cliquez sur l&apos;anneau du point derrière vous.</translation>
+    </message>
+    <message>
+        <location filename="../editor.py" line="234"/>
+        <source>Click on the edge of the silhouette.</source>
+        <translation>Cliquez sur le bord de la silhouette.</translation>
     </message>
 </context>
 <context>
@@ -1679,57 +2147,57 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Verdict</name>
     <message>
-        <location filename="../lesson_panel.py" line="121"/>
+        <location filename="../lesson_panel.py" line="122"/>
         <source>Choose one of the answers.</source>
         <translation>Choisissez l&apos;une des réponses.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="121"/>
+        <location filename="../lesson_panel.py" line="122"/>
         <source>Right.</source>
         <translation>Exact.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="122"/>
+        <location filename="../lesson_panel.py" line="123"/>
         <source>Not quite.</source>
         <translation>Pas tout à fait.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="122"/>
+        <location filename="../lesson_panel.py" line="123"/>
         <source>Give a number.</source>
         <translation>Donnez un nombre.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="123"/>
+        <location filename="../lesson_panel.py" line="124"/>
         <source>Give a number in {unit}.</source>
         <translation>Donnez un nombre en {unit}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="123"/>
+        <location filename="../lesson_panel.py" line="124"/>
         <source>Right: {answer}.</source>
         <translation>Exact&#xa0;: {answer}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="124"/>
+        <location filename="../lesson_panel.py" line="125"/>
         <source>Not quite: {value} is too high. Try again.</source>
         <translation>Pas tout à fait&#xa0;: {value} est trop grand. Réessayez.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="125"/>
+        <location filename="../lesson_panel.py" line="126"/>
         <source>Not quite: {value} is too low. Try again.</source>
         <translation>Pas tout à fait&#xa0;: {value} est trop petit. Réessayez.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="126"/>
+        <location filename="../lesson_panel.py" line="127"/>
         <source>It is not in the view just now: restart the step.</source>
         <translation>Ce n&apos;est pas dans la vue en ce moment&#xa0;: reprenez l&apos;étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="127"/>
+        <location filename="../lesson_panel.py" line="128"/>
         <source>Found it.</source>
         <translation>Trouvé.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="127"/>
+        <location filename="../lesson_panel.py" line="128"/>
         <source>Not there.</source>
         <translation>Pas là.</translation>
     </message>
@@ -1785,74 +2253,92 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Worksheet</name>
     <message>
+        <location filename="../../teaching/worksheet.py" line="86"/>
         <source>(predict before you look)</source>
         <translation>(prédisez avant de regarder)</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="87"/>
         <source>Why do you think so?</source>
         <translation>Justifiez votre choix.</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="88"/>
         <source>How did you find it?</source>
         <translation>Détaillez votre raisonnement.</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="89"/>
         <source>Answer</source>
         <translation>Réponse</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="90"/>
         <source>right</source>
         <translation>juste</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="91"/>
         <source>wrong</source>
         <translation>faux</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="92"/>
         <source>Find it</source>
         <translation>À trouver</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="93"/>
         <source>Mark it on the picture above (in the window, click it: relviz judges the click).</source>
         <translation>Marquez-le sur l&apos;image ci-dessus (dans la fenêtre, cliquez dessus&#xa0;: relviz juge le clic).</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="94"/>
         <source>Hint</source>
         <translation>Indice</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="95"/>
         <source>before the step&apos;s switches: predict first</source>
         <translation>avant les changements de l&apos;étape&#xa0;: prédisez d&apos;abord</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="96"/>
         <source>Now look: the step&apos;s view, once you have answered</source>
         <translation>Une fois que vous avez répondu, regardez&#xa0;: la vue de l&apos;étape</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="97"/>
         <source>the step&apos;s view</source>
         <translation>la vue de l&apos;étape</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="98"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="99"/>
         <source>Teacher note</source>
         <translation>Note pour l&apos;enseignant</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="100"/>
         <source>teacher&apos;s copy, with answers</source>
         <translation>exemplaire de l&apos;enseignant, avec les réponses</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="101"/>
         <source>worksheet</source>
         <translation>fiche d&apos;exercices</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="102"/>
         <source>Name</source>
         <translation>Nom</translation>
     </message>
     <message>
+        <location filename="../../teaching/worksheet.py" line="103"/>
         <source>Date</source>
         <translation>Date</translation>
     </message>
