@@ -4,6 +4,9 @@ the chooser's "My lessons", and a bad one refused in one line while the open les
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
@@ -138,6 +141,10 @@ def test_a_three_step_lesson_built_from_the_window_alone(window, qtbot, tmp_path
     assert editor.save(path) is not None, editor.status.text()
     saved = check_lesson(path)
     assert saved.errors == [] and saved.warnings == [], [str(finding) for finding in saved.findings]
+    done = subprocess.run([sys.executable, "-m", "relviz", "lessons", "check", str(path), "--size", "32x24"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0 and done.stderr == "", done.stdout + done.stderr
+    assert done.stdout.splitlines() == [f"{path}: 3 steps, 0 errors, 0 warnings, 3 pictures rendered"]
 
     assert window.open_lesson(path)
     panel = window.lesson_panel
