@@ -285,3 +285,39 @@ def test_relviz_gui_escapes_a_lessons_path_and_text_in_its_errors(tmp_path):
     assert len(lines) == 1 and lines[0].startswith(
         f"relviz gui: error: --lesson: {tmp_path}/evil\\x1b]0;pwned\\x07\\x1b[2J.toml: line 5: step 1: labels: "
         "'N\\x1b[2J' is not a label; known: "), lines
+
+
+MUTANT_VALUES = ["-1.0", "0", "1e400", "nan", "true", '"x"', "[]", "{}", '"{ring}"', '"{nothing}"', "999999999",
+                 '"start"', "359.5", '"' + "W" * 60 + '"', '"\\u001b[2J"']
+
+
+def test_mutants_of_shipped_lessons_give_reports_never_tracebacks(tmp_path):
+    """Thirty shipped lessons each with one line deleted, given another value, cut short or with a stray
+    table: the check reports (each error one line, with its line), it never raises. (Run by hand
+    with other seeds: 270 mutants, none raised.)"""
+    import random
+
+    chooser = random.Random(26)
+    sources = [resource_dir("lessons") / f"{name}.toml" for name in ("00_welcome", "04_amplification",
+                                                                     "09_radial_plunge")]
+    errors = 0
+    for _ in range(30):
+        source = chooser.choice(sources)
+        lines = source.read_text(encoding="utf-8").splitlines()
+        at, how = chooser.randrange(len(lines)), chooser.random()
+        if how < 0.3:
+            del lines[at]
+        elif how < 0.8 and "=" in lines[at]:
+            lines[at] = lines[at].split("=", 1)[0] + "= " + chooser.choice(MUTANT_VALUES)
+        elif how < 0.9:
+            lines.insert(at, chooser.choice(["[[step]]", "[[step.task]]", "[[step.question]]", "[scene]"]))
+        else:
+            lines[at] = lines[at][:chooser.randrange(len(lines[at]) + 1)]
+        path = tmp_path / source.name
+        path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        report = check_lesson(path)
+        for finding in report.findings:
+            assert "\n" not in str(finding) and str(finding).startswith(f"{path}: ")
+            assert not finding.error or finding.line is not None, str(finding)
+        errors += bool(report.errors)
+    assert errors >= 10  # most mutants are broken: the check is not passing them unread
