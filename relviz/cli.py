@@ -424,7 +424,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_lessons)
 
     p = commands.add_parser("worksheet", help="a printable HTML worksheet of a lesson (one picture per step)")
-    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), or a lesson file")
+    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), "
+                                "or a lesson file")
     p.add_argument("-o", "--output", required=True, metavar="SHEET.html", help="HTML file to write")
     p.add_argument("--answers", action="store_true", help="the teacher's copy: answers, explanations, notes")
     p.add_argument("--language", metavar="LANG",
@@ -460,7 +461,11 @@ def main(argv: list[str] | None = None) -> int:
     standard_streams()
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if args.command == "lessons" and extra and not any(word.startswith("-") for word in extra):
+            args.files += extra  # relviz lessons check --no-render FILE…: files after an option
+        elif extra:
+            parser.parse_args(argv)  # the unknown arguments refused in one line
         if args.command is None:
             args = parser.parse_args(["gui"])
     except SystemExit as done:  # --help, --version, or a bad argument (already reported in one line)
