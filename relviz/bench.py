@@ -412,7 +412,7 @@ HARD_VIEWS = {
 
 @dataclass(frozen=True)
 class EdgeAim:
-    """A view turned (its pitch solved for) so that the pixel at aim_pixel sees the ray ``eps`` rad
+    """A view turned (its yaw solved for, looking away) so that the pixel at aim_pixel sees the ray ``eps`` rad
     (look angle in the free-fall frame P) inside an edge on its sky's side: edge "a", our sky's
     silhouette (ψ_a − eps), or "b", region III's inside the horizon (ψ_b + eps)."""
 
@@ -421,11 +421,10 @@ class EdgeAim:
     eps: float
 
 
-
-
 def aim_pixel(width: int, height: int) -> tuple[float, float]:
     """The pixel centre an EdgeAim aims: the one right of and below the image's centre."""
     return width // 2 + 0.5, height // 2 + 0.5
+
 
 _GEODESIC_150 = {"motion": "geodesic", "r": 50.0, "energy": 150.0, "direction": "in"}
 ORDINARY_VIEW = "ordinary: the bench's view (free fall at r = 20, 90°)"
