@@ -117,6 +117,7 @@ def application() -> QApplication:
         configure_opengl()
         app = QApplication(sys.argv[:1])
         app.setApplicationName("relviz")
+        app.setOrganizationName("relviz")  # the settings' folder (a student's progress): not "Unknown Organization"
     style_application(app)
     return app
 
@@ -259,7 +260,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
             print(f"relviz gui: error: {window.message.text()}", file=sys.stderr)
             return 2
     else:
-        window.lesson_panel.ask_predictions = not (screenshot or present)  # a picture of the step as it is
+        window.lesson_panel.ask_predictions = present or not screenshot  # a picture of the step as it is
         window.lesson_panel.set_language(language if language in languages() else "en")
         window.lesson_panel.show_lesson(name, DEFAULT_STEP if step is None else step - 1)
     failures: list[str] = []

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import functools
 import html
+import math
 import re
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QSettings, Qt, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QButtonGroup,
+    QMessageBox,
     QComboBox,
     QFrame,
     QHBoxLayout,
@@ -43,6 +45,7 @@ from relviz.gui.player import Player
 from relviz.teaching.lessons import Lesson, LessonError, Step, lesson_names, load_lesson, translated
 from relviz.teaching.progress import Progress
 from relviz.teaching.questions import Question, Task, Verdict
+from relviz.sky.named import NAMED_STARS, RING, SILHOUETTE
 from relviz.scene import SceneError
 
 PROGRESS_KEY = "lessons/progress"  # the QSettings key of the progress (relviz.teaching.progress JSON)
@@ -51,6 +54,8 @@ LINK_COLOUR = "#8cc8ff"  # the glossary links in the narration: readable on the 
 RIGHT_MARK, WRONG_MARK = "✔", "✘"  # with the words: the outcome is not told by colour alone
 
 
+HINT_AFTER, ANSWER_AFTER = 2, 3  # wrong numbers before a hint, and before the answer can be shown
+STAR_NAMES = dict(NAMED_STARS)
 LONG_WORD = 20  # characters: a word this long may not fit the panel's width
 ZERO_WIDTH_SPACE = "\u200b"
 
@@ -133,6 +138,34 @@ def shown_number(value: float) -> str:
     return number(value, "g")
 
 
+def numeric_hint(question: Question, value: float) -> str:
+    """After wrong numbers, how far the last one is from the answer, in the window's language: more
+    than twice it, less than half, or within a factor of two (a slip in the arithmetic or the unit)."""
+    ratio = value / question.answer if question.answer else math.inf
+    if ratio > 2 or ratio < -2:
+        words = translate("QuestionBox", "Hint: {value} is more than twice the answer. Look again at the "
+                                         "formula in the step's text.")
+    elif abs(ratio) < 0.5:
+        words = translate("QuestionBox", "Hint: {value} is less than half the answer. Look again at the "
+                                         "formula in the step's text.")
+    else:
+        words = translate("QuestionBox", "Hint: {value} is within a factor of two of the answer. Check the "
+                                         "arithmetic and the unit.")
+    return words.format(value=shown_number(value))
+
+
+def task_targets(task: Task) -> set:
+    """What a find-it task asks for, as relviz.sky.labels' ``hidden`` names it: the silhouette for
+    an edge, the Einstein ring for the first ring, a star's image as (name, order)."""
+    if task.find == "edge":
+        return {SILHOUETTE}
+    if task.find == "ring" and task.order == 1:
+        return {RING}
+    if task.find == "image" and task.star in STAR_NAMES:
+        return {(STAR_NAMES[task.star], task.order)}
+    return set()
+
+
 def verdict_text(verdict: Verdict) -> str:
     """The outcome as shown, in the window's language: a mark and the words (never colour alone)."""
     words = translate("Verdict", verdict.words)
@@ -205,6 +238,12 @@ class QuestionBox(AskingBox):
         self.outcome.setAccessibleName(self.tr("Outcome of question {number}").format(number=number))
         layout.addWidget(self.outcome)
         self.outcome.setVisible(done)
+        self.wrong_numbers = 0
+        self.show_answer_button = QPushButton(self.tr("Show the answer"))
+        self.show_answer_button.setAccessibleName(self.tr("Show the answer to question {number}").format(number=number))
+        self.show_answer_button.clicked.connect(self.show_answer)
+        self.show_answer_button.hide()
+        layout.addWidget(self.show_answer_button, alignment=Qt.AlignmentFlag.AlignLeft)
         if done:
             self.outcome.setText(f"{RIGHT_MARK}  " + self.tr("Answered before: {answer}.").format(
                 answer=keep_together(question.answer_text(shown_number))))
@@ -213,11 +252,24 @@ class QuestionBox(AskingBox):
         """Judge what is entered or chosen, show the outcome, and announce it."""
         given = self.number.text() if self.question.numeric else self.choices.checkedId()
         verdict = self.question.judge(given if given != -1 else None)
-        self.outcome.setText(verdict_text(verdict))
+        text = verdict_text(verdict)
+        tried = dict(verdict.values).get("value")
+        if self.question.numeric and not verdict.right and isinstance(tried, float):  # a number, wrong
+            self.wrong_numbers += 1
+            if self.wrong_numbers >= HINT_AFTER:
+                text += "\n" + keep_together(numeric_hint(self.question, tried))
+            self.show_answer_button.setVisible(self.wrong_numbers >= ANSWER_AFTER)
+        self.outcome.setText(text)
         self.outcome.setProperty("right", verdict.right)
         self.outcome.show()
         self.answered.emit(verdict.right)
         return verdict
+
+    def show_answer(self) -> None:
+        """The answer and its explanation (after ANSWER_AFTER wrong numbers)."""
+        self.outcome.setText(keep_together(self.tr("The answer: {answer}. {explanation}").format(
+            answer=self.question.answer_text(shown_number), explanation=self.question.explain[0])))
+        self.show_answer_button.hide()
 
 
 class TaskBox(AskingBox):
@@ -245,6 +297,7 @@ class LessonPanel(QWidget):
 
     step_shown = Signal(str, int)  # lesson name, step index (0-based)
     step_spoken = Signal(str)  # the lesson and step shown, in words for a screen reader ("" with no lesson)
+    task_found = Signal()  # a find-it task is done: its target may be labelled
 
     def __init__(self, model: SceneModel, player: Player, parent=None):
         super().__init__(parent)
@@ -253,7 +306,8 @@ class LessonPanel(QWidget):
         self.lesson: Lesson | None = None
         self.step_index = 0
         self.waiting = False  # a predict question holds the step's switches and text back
-        self.ask_predictions = True  # off while presenting and for screenshots: steps show whole
+        self.ask_predictions = True  # off for screenshots: steps show whole
+        self.predict_always = False  # presenting: the class predicts each time, answered before or not
         self.questions: list[QuestionBox] = []
         self.tasks: list[TaskBox] = []
         self.progress = Progress.from_json(QSettings().value(PROGRESS_KEY, "", type=str))
@@ -280,6 +334,7 @@ class LessonPanel(QWidget):
         self.term.setAccessibleName(self.tr("Glossary entry"))
         self.term.hide()
         self.teacher = _label(name="teacherNote")
+        self.teacher.setAlignment(Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignLeft)  # read from the top
         self.teacher.setAccessibleName(self.tr("Teacher note"))
         self.done_label = _label(name="explanation")
         self.done_label.setAccessibleName(self.tr("Progress in this lesson"))
@@ -295,6 +350,8 @@ class LessonPanel(QWidget):
         self.tabs.addTab(asking_area, self.tr("Questions"))
         self.tabs.addTab(teacher_area, self.tr("Teacher"))
         self.tabs.setTabVisible(TEACHER_TAB, False)
+        self.tabs.setUsesScrollButtons(False)  # a narrow panel elides the tabs' names: every tab stays in view
+        self.tabs.setElideMode(Qt.TextElideMode.ElideRight)
         self.tabs.setAccessibleName(self.tr("Step text, questions and teacher notes"))
         self.previous_button = self._button("◀  " + self.tr("Previous"), self.tr("Previous step"),
                                             lambda: self.show_step(self.step_index - 1))
@@ -313,7 +370,7 @@ class LessonPanel(QWidget):
         self.teacher_action.setCheckable(True)
         self.teacher_action.toggled.connect(lambda _on: self._show_teacher())
         self.reset_action = QAction(self.tr("Reset progress (forget every answer, task and step done)"), self)
-        self.reset_action.triggered.connect(lambda _checked=False: self.reset_progress())
+        self.reset_action.triggered.connect(lambda _checked=False: self.ask_reset_progress())
         more = QToolButton()  # in the tabs' row, which has room: the narration keeps the height
         more.setText("⋯")
         more.setAccessibleName(self.tr("More: teacher notes, reset progress"))
@@ -343,8 +400,8 @@ class LessonPanel(QWidget):
         layout.addWidget(self.term)
 
     def step_heading(self, index: int, count: int, title: str) -> str:
-        """ "Step 2 of 5:  The silhouette" (index 0-based), in the window's language."""
-        return self.tr("Step {number} of {count}:  {title}").format(number=index + 1, count=count, title=title)
+        """ "Step 2 of 5: The silhouette" (index 0-based), in the window's language."""
+        return self.tr("Step {number} of {count}: {title}").format(number=index + 1, count=count, title=title)
 
     def _list_lessons(self) -> None:
         self.chooser.clear()
@@ -410,9 +467,9 @@ class LessonPanel(QWidget):
             return
         self.player.pause()
         step = self.lesson.steps[index]
-        waiting = self.ask_predictions and step.predicting() and not all(
+        waiting = self.ask_predictions and step.predicting() and (self.predict_always or not all(
             self.progress.is_answered(self.lesson.name, index, number)
-            for number, question in enumerate(step.questions) if question.predict)
+            for number, question in enumerate(step.questions) if question.predict))
         try:
             self.model.replace(step.asking.before if waiting else step.scene_at(0.0))
         except SceneError:
@@ -477,15 +534,33 @@ class LessonPanel(QWidget):
             self.progress.answered(self.lesson.name, self.step_index, number)
             self._save_progress()
         if self.waiting and step.questions[number].predict:
-            self.waiting = False
-            try:
-                self.model.replace(step.scene_at(0.0))
-            except SceneError:
-                return
-            self._show_text(step)  # and the text tab raised
-            self.play_button.setVisible(step.animation is not None)
-            self.step_shown.emit(self.lesson.name, self.step_index)
+            self.reveal()
+            self.tabs.setCurrentIndex(QUESTIONS_TAB)  # the answer's explanation stays in view
         self._show_done()
+
+    def reveal(self) -> None:
+        """Show the step a prediction held back: its switches and its text."""
+        if self.lesson is None or not self.waiting:
+            return
+        step = self.lesson.steps[self.step_index]
+        try:
+            self.model.replace(step.scene_at(0.0))
+        except SceneError:
+            return
+        self.waiting = False
+        self._show_text(step)
+        self.play_button.setVisible(step.animation is not None)
+        self.step_shown.emit(self.lesson.name, self.step_index)
+
+    def prediction(self) -> Question | None:
+        """The predict question the step waits on, or None."""
+        if self.lesson is None or not self.waiting:
+            return None
+        return next(question for question in self.lesson.steps[self.step_index].questions if question.predict)
+
+    def open_targets(self) -> frozenset:
+        """What the step's find-it tasks not yet done ask for (relviz.sky.labels' ``hidden``)."""
+        return frozenset().union(*(task_targets(box.task) for box in self.tasks if not box.found))
 
     def judge_click(self, x: float, y: float, width: int, height: int) -> Verdict | None:
         """Judge a click on the view (x, y in a width × height view) for the first task not yet found;
@@ -500,6 +575,7 @@ class LessonPanel(QWidget):
             self.progress.found(self.lesson.name, self.step_index, number)
             self._save_progress()
             self._show_done()
+            self.task_found.emit()
         return verdict
 
     def show_term(self, link: str) -> None:
@@ -525,6 +601,17 @@ class LessonPanel(QWidget):
         """The step's teacher note (for the presenter's notes); "" when none or no lesson."""
         return self.lesson.steps[self.step_index].teacher if self.lesson is not None else ""
 
+    def ask_reset_progress(self) -> bool:
+        """Reset the progress once the student confirms it (it forgets every lesson); whether it did."""
+        confirmed = QMessageBox.question(
+            self, self.tr("Reset progress"),
+            self.tr("Forget every answer, task and step done, in every lesson? This cannot be undone."),
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No) == QMessageBox.StandardButton.Yes
+        if confirmed:
+            self.reset_progress()
+        return confirmed
+
     def reset_progress(self) -> None:
         """Forget all progress, and show the step again as new."""
         self.progress = Progress()
@@ -541,8 +628,8 @@ class LessonPanel(QWidget):
         done = self.progress.of(self.lesson.name)
         asked = sum(len(step.questions) for step in self.lesson.steps)
         tasks = sum(len(step.tasks) for step in self.lesson.steps)
-        self.done_label.setText(self.tr("Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} "
-                                        "questions, {found} of {tasks} tasks.").format(
+        self.done_label.setText(self.tr("Done in this lesson: steps seen {seen} of {steps}, questions {answered} of "
+                                        "{questions}, find-it tasks {found} of {tasks}.").format(
             seen=len(done.steps), steps=len(self.lesson.steps), answered=len(done.questions), questions=asked,
             found=len(done.tasks), tasks=tasks))
 

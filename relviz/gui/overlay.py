@@ -20,7 +20,9 @@ from relviz.sky.labels import Curve, ImageLabel, ViewLabels
 from relviz.sky.named import RING, SILHOUETTE
 from relviz.render.panel import effects_on
 
-CURVE_NAME_POINTS = 9  # the curves' and the angle scale's names
+LABEL_SHARE = 0.026  # a label's text (its font's pixel size) as a share of the view's height, at text scale 1
+HALF_TITLE_POINTS = 15
+CROSSHAIR = 14  # px: half the keyboard cross-hair's span
 STRIP_HEIGHT = 34  # logical px of the effect strip, margins included
 STRIP_MARGIN = 8
 STRIP_POINTS = 12
@@ -92,6 +94,10 @@ class Overlay:
     blank: bool = False
     strip: list[tuple[str, bool, bool]] | None = None  # (badge text, on, can act) per effect, or no strip
     halves: list[tuple[str, str]] = field(default_factory=list)  # the divided view's (title, detail)
+    text_scale: float = 1.0  # the room's text size (Ctrl + / Ctrl −): the labels and titles follow it
+    text_points: float = 17.0  # the caption's running text at that size: the heads-up line's
+    heads_up: str = ""  # the heads-up line (r, τ, speed), or none
+    crosshair: QPointF | None = None  # the keyboard's find-it cross-hair (logical px), or none
 
 
 def _font(points: float, bold: bool = False) -> QFont:
@@ -136,83 +142,172 @@ def _path(points: np.ndarray, ratio: float, dx: float) -> QPainterPath:
     return path
 
 
+def label_font(height: float, scale: float = 1.0, bold: bool = False) -> QFont:
+    """The labels' font: LABEL_SHARE of the view's height (logical px) at text scale 1, growing with
+    the room's text size (Ctrl +)."""
+    font = QFont("DejaVu Sans")
+    font.setPixelSize(max(1, math.ceil(LABEL_SHARE * height * scale)))
+    font.setBold(bold)
+    return font
+
+
 def covered(overlay: Overlay, width: float, height: float) -> list[QRectF]:
-    """Where the presentation's strip and caption will cover the view (logical px): no curve's name
-    goes there."""
+    """Where the presentation's strip, the halves' titles, the heads-up line and the caption will
+    cover the view (logical px): no label goes there."""
     rects = []
     if overlay.strip:
-        rects.append(QRectF(0, height - STRIP_HEIGHT if overlay.caption_at_top else 0.0, width, STRIP_HEIGHT))
+        rects.append(QRectF(0, strip_top(overlay, height), width, STRIP_HEIGHT))
+    rects += [box for box, _text, _font, _colour in halves_boxes(overlay, width, height)]
+    if overlay.heads_up:
+        rects.append(heads_up_box(overlay, width, height)[0])
     if overlay.caption is not None:
         place, image = overlay.caption
         rects.append(QRectF(QPointF(place), image.deviceIndependentSize()))
     return rects
 
 
-def curve_name_box(curve: Curve, ratio: float, dx: float, width: float,
-                   avoid: list[QRectF] = ()) -> QRectF | None:
-    """Where a curve's name goes (logical px; None if the curve is off the view): beside its point
-    nearest the upper right (the silhouette) or the lower right (the ring), so the two stay apart,
-    or beside the nearest point to that corner whose name none of ``avoid`` covers."""
-    where = curve.points[np.isfinite(curve.points).all(axis=1)]
-    if not len(where):
-        return None
-    size = _box_size(curve_text(curve), _font(CURVE_NAME_POINTS))
-    preference = where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1]
-    boxes = (QRectF(QPointF(min(x / ratio + dx + 4, dx + width / ratio - size.width()), y / ratio + 4), size)
-             for x, y in where[np.argsort(-preference, kind="stable")])
-    first = next(boxes)
-    return next((box for box in (first, *boxes) if not any(box.intersects(rect) for rect in avoid)), first)
+@dataclass(frozen=True)
+class PlacedText:
+    """A label's text in its box (logical px)."""
+
+    text: str
+    box: QRectF
+    font: QFont
+    colour: str
 
 
-def paint_labels(painter: QPainter, labels: ViewLabels, ratio: float, dx: float, width: float,
-                 avoid: list[QRectF] = ()) -> None:
-    """The angle scale (dotted rings, their angles at the top), the curves and the images' names, on
-    a view ``width`` device px wide whose left edge is at ``dx`` (logical px); a curve's name goes
-    where none of ``avoid`` covers it (the strip, the caption) when the curve has such a place; an
-    image whose name they would cover keeps its circle only."""
-    painter.setBrush(Qt.BrushStyle.NoBrush)
-    small = _font(CURVE_NAME_POINTS)
-    for ring in labels.scale:
-        painter.setPen(QPen(QColor(SCALE_COLOUR), 1, Qt.PenStyle.DotLine))
-        painter.drawPath(_path(ring.points, ratio, dx))
-        top = ring.points[np.nanargmin(ring.points[:, 1])] if np.isfinite(ring.points[:, 1]).any() else None
-        if top is not None and top[1] >= 0:
-            _boxed_text(painter, top[0] / ratio + dx + 2, top[1] / ratio, scale_text(ring), small, SCALE_COLOUR)
-            painter.setBrush(Qt.BrushStyle.NoBrush)
-    for curve in labels.curves:
-        colour = CURVE_COLOURS[curve.name]
-        painter.setPen(QPen(QColor(colour), 2, Qt.PenStyle.DashLine))
-        painter.setBrush(Qt.BrushStyle.NoBrush)
-        path = _path(curve.points, ratio, dx)
-        painter.drawPath(path)
-        box = curve_name_box(curve, ratio, dx, width, avoid)
+@dataclass
+class LabelLayout:
+    """What the labels of one view (or one half) draw, in logical px, inside ``clip``: the dashed
+    curves and dotted scale rings, the circles round the images, and the names, none over another
+    or over what the overlay covers."""
+
+    clip: QRectF
+    curves: list[tuple[QPainterPath, str]] = field(default_factory=list)  # (path, colour)
+    rings: list[QPainterPath] = field(default_factory=list)
+    circles: list[QPointF] = field(default_factory=list)
+    texts: list[PlacedText] = field(default_factory=list)
+
+
+def _place(candidates, size: QSizeF, inside: QRectF, taken: list[QRectF]) -> QRectF | None:
+    """The first of the candidate top-left corners whose box of ``size``, moved inside ``inside``
+    if it sticks out, lies within it and meets none of ``taken``; None where none does."""
+    for x, y in candidates:
+        box = QRectF(QPointF(min(max(x, inside.left()), inside.right() - size.width()),
+                             min(max(y, inside.top()), inside.bottom() - size.height())), size)
+        if inside.contains(box) and not any(box.intersects(other) for other in taken):
+            return box
+    return None
+
+
+def layout_labels(labels: ViewLabels, ratio: float, dx: float, width: float, height: float,
+                  taken: list[QRectF], scale: float = 1.0) -> LabelLayout:
+    """Place the labels of a view ``width`` device px wide whose left edge is at ``dx`` and whose
+    height is ``height`` (logical px): the curves' names beside their point nearest the upper right
+    (the silhouette) or the lower right (the ring), else further along; then the images' names
+    beside their circles (the direct images first); then the scale's angles at the rings' tops. A
+    name that fits nowhere clear of ``taken`` is left out (its curve or circle stays); each placed
+    box is added to ``taken``."""
+    inside = QRectF(dx, 0.0, width / ratio, height)
+    layout = LabelLayout(inside)
+    plain, bold = label_font(height, scale), label_font(height, scale, bold=True)
+
+    def add(text: str, candidates, font: QFont, colour: str) -> None:
+        size = _box_size(text, font)
+        box = _place(candidates, size, inside, taken)
         if box is not None:
-            _boxed_text(painter, box.x(), box.y(), curve_text(curve), small, colour)
-    name_font = _font(10, bold=True)
-    taken: list[QRectF] = list(avoid)  # no name under the strip or the caption: the circle stays
-    for image in sorted(labels.images, key=lambda label: label.order):  # the direct images named first
+            taken.append(box)
+            layout.texts.append(PlacedText(text, box, font, colour))
+
+    for curve in labels.curves:
+        layout.curves.append((_path(curve.points, ratio, dx), CURVE_COLOURS[curve.name]))
+        where = curve.points[np.isfinite(curve.points).all(axis=1)] / ratio
+        preference = where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1]
+        add(curve_text(curve), ((x + dx + 4, y + 4) for x, y in where[np.argsort(-preference, kind="stable")]),
+            plain, CURVE_COLOURS[curve.name])
+    for image in sorted(labels.images, key=lambda label: label.order):
         x, y = image.x / ratio + dx, image.y / ratio
-        painter.setPen(QPen(QColor(LABEL_COLOUR), 1.5))
-        painter.setBrush(Qt.BrushStyle.NoBrush)
-        painter.drawEllipse(QPointF(x, y), LABEL_RADIUS, LABEL_RADIUS)
+        layout.circles.append(QPointF(x, y))
         text = image_text(image)
-        where = QRectF(QPointF(x + LABEL_RADIUS + 2, y - LABEL_RADIUS - 8), _box_size(text, name_font))
-        if not any(where.intersects(box) for box in taken):  # a crowded image keeps its circle only
-            taken.append(_boxed_text(painter, where.x(), where.y(), text, name_font, LABEL_COLOUR))
+        size = _box_size(text, bold)
+        gap = LABEL_RADIUS + 2
+        add(text, ((x + gap, y - size.height() / 2), (x - gap - size.width(), y - size.height() / 2),
+                   (x - size.width() / 2, y - gap - size.height()), (x - size.width() / 2, y + gap)),
+            bold, LABEL_COLOUR)
+    for ring in labels.scale:
+        layout.rings.append(_path(ring.points, ratio, dx))
+        finite = np.isfinite(ring.points).all(axis=1)
+        if finite.any():
+            top = ring.points[finite][np.argmin(ring.points[finite][:, 1])] / ratio
+            if top[1] >= 0:
+                add(scale_text(ring), [(top[0] + dx + 2, top[1])], plain, SCALE_COLOUR)
+    return layout
 
 
-def paint_halves(painter: QPainter, halves: list[tuple[str, str]], width: float, height: float,
-                 top: float) -> None:
-    """The divider down the middle and each half's title and detail at its top (the detail in as
-    many lines as the half's width needs)."""
-    painter.setPen(QPen(QColor("#ffffff"), 2))
-    painter.drawLine(QPointF(width / 2, 0), QPointF(width / 2, height))
-    small = _font(10)
-    for index, (title, detail) in enumerate(halves):
-        x = index * width / 2 + STRIP_MARGIN
-        box = _boxed_text(painter, x, top, title, _font(15, bold=True), "#ffffff")
+def paint_labels(painter: QPainter, layout: LabelLayout) -> None:
+    """The labels of one view or one half, clipped to it: the scale's dotted rings, the dashed
+    curves, the circles round the images and every name on its dark box."""
+    painter.save()
+    painter.setClipRect(layout.clip)
+    painter.setBrush(Qt.BrushStyle.NoBrush)
+    painter.setPen(QPen(QColor(SCALE_COLOUR), 1, Qt.PenStyle.DotLine))
+    for ring in layout.rings:
+        painter.drawPath(ring)
+    for path, colour in layout.curves:
+        painter.setPen(QPen(QColor(colour), 2, Qt.PenStyle.DashLine))
+        painter.drawPath(path)
+    painter.setPen(QPen(QColor(LABEL_COLOUR), 1.5))
+    for centre in layout.circles:
+        painter.drawEllipse(centre, LABEL_RADIUS, LABEL_RADIUS)
+    for placed in layout.texts:
+        _boxed_text(painter, placed.box.x(), placed.box.y(), placed.text, placed.font, placed.colour)
+    painter.restore()
+
+
+def strip_top(overlay: Overlay, height: float) -> float:
+    """The effect strip's top: the view's top, or above the bottom when the caption is at the top."""
+    return height - STRIP_HEIGHT if overlay.caption_at_top else 0.0
+
+
+def _below_strip(overlay: Overlay) -> float:
+    return (STRIP_HEIGHT if overlay.strip and not overlay.caption_at_top else 0.0) + STRIP_MARGIN
+
+
+def halves_boxes(overlay: Overlay, width: float, height: float) -> list[tuple[QRectF, str, QFont, str]]:
+    """The divided view's titles and details, each half's at its top left below the strip (the detail
+    in as many lines as the half's width needs), at the room's text size: (box, text, font, colour)."""
+    boxes = []
+    title_font, small = _font(HALF_TITLE_POINTS * overlay.text_scale, bold=True), _font(10 * overlay.text_scale)
+    for index, (title, detail) in enumerate(overlay.halves):
+        x, top = index * width / 2 + STRIP_MARGIN, _below_strip(overlay)
+        box = QRectF(QPointF(x, top), _box_size(title, title_font))
+        boxes.append((box, title, title_font, "#ffffff"))
         for line in wrapped(detail, small, width / 2 - 2 * STRIP_MARGIN - 8):
-            box = _boxed_text(painter, x, box.bottom() + 2, line, small, "#c8ccd6")
+            box = QRectF(QPointF(x, box.bottom() + 2), _box_size(line, small))
+            boxes.append((box, line, small, "#c8ccd6"))
+    return boxes
+
+
+def heads_up_box(overlay: Overlay, width: float, height: float) -> tuple[QRectF, QFont]:
+    """Where the heads-up line goes: at the top right, below the strip and the halves' titles, or
+    above the bottom strip when the caption is at the top; its font the caption's text size."""
+    font = _font(overlay.text_points)
+    size = _box_size(overlay.heads_up, font)
+    if overlay.caption_at_top:
+        top = height - (STRIP_HEIGHT if overlay.strip else 0.0) - STRIP_MARGIN - size.height()
+    else:
+        titles = [box.bottom() for box, *_ in halves_boxes(overlay, width, height)]
+        top = max([_below_strip(overlay) - STRIP_MARGIN, *titles]) + STRIP_MARGIN
+    return QRectF(QPointF(max(0.0, width - STRIP_MARGIN - size.width()), top), size), font
+
+
+def paint_crosshair(painter: QPainter, centre: QPointF) -> None:
+    """The keyboard's find-it cross-hair: a white cross on a dark outline, readable on any sky."""
+    for colour, pen_width in (("#000000", 4.0), ("#ffffff", 2.0)):
+        painter.setPen(QPen(QColor(colour), pen_width))
+        for dx, dy in ((1, 0), (0, 1)):
+            painter.drawLine(centre - QPointF(CROSSHAIR * dx, CROSSHAIR * dy), centre - QPointF(4 * dx, 4 * dy))
+            painter.drawLine(centre + QPointF(4 * dx, 4 * dy), centre + QPointF(CROSSHAIR * dx, CROSSHAIR * dy))
 
 
 def wrapped(text: str, font: QFont, width: float) -> list[str]:
@@ -266,16 +361,24 @@ def paint_strip(painter: QPainter, badges: list[tuple[str, bool, bool]], width: 
 
 
 def paint_overlay(painter: QPainter, overlay: Overlay, width: float, height: float) -> None:
-    """Strip, halves' titles, caption, then the blank screen over everything (logical px)."""
-    strip_top = height - STRIP_HEIGHT if overlay.caption_at_top else 0.0
+    """Strip, halves' divider and titles, heads-up line, cross-hair, caption, then the blank screen
+    over everything (logical px)."""
+    top = strip_top(overlay, height)
     if overlay.strip:
         painter.setPen(Qt.PenStyle.NoPen)
         painter.setBrush(QColor(0, 0, 0, 150))
-        painter.drawRect(QRectF(0, strip_top, width, STRIP_HEIGHT))
-        paint_strip(painter, overlay.strip, width, strip_top)
+        painter.drawRect(QRectF(0, top, width, STRIP_HEIGHT))
+        paint_strip(painter, overlay.strip, width, top)
     if overlay.halves:
-        below_strip = STRIP_HEIGHT if overlay.strip and not overlay.caption_at_top else 0.0
-        paint_halves(painter, overlay.halves, width, height, below_strip + STRIP_MARGIN)
+        painter.setPen(QPen(QColor("#ffffff"), 2))
+        painter.drawLine(QPointF(width / 2, 0), QPointF(width / 2, height))
+        for box, text, font, colour in halves_boxes(overlay, width, height):
+            _boxed_text(painter, box.x(), box.y(), text, font, colour)
+    if overlay.heads_up:
+        box, font = heads_up_box(overlay, width, height)
+        _boxed_text(painter, box.x(), box.y(), overlay.heads_up, font, "#ffffff")
+    if overlay.crosshair is not None:
+        paint_crosshair(painter, overlay.crosshair)
     if overlay.caption is not None:
         painter.drawImage(*overlay.caption)
     if overlay.blank:

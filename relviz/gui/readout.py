@@ -133,3 +133,14 @@ def probe_pixel(view: View, x: float, y: float, width: int, height: int) -> RayR
         from_centre_deg=angle_from_centre(direction),
         from_hole_deg=angle_from_hole(view, local),
     )
+
+
+def heads_up_text(view: View) -> str:
+    """The heads-up line while the observer moves: its r and proper time τ and its speed relative to
+    the static observer (the free-falling one inside the horizon), from observer_readouts; in flat
+    spacetime the speed only."""
+    readouts = observer_readouts(view)
+    parts = [f"r = {readouts['r']}"] if "r" in readouts else []
+    if view.state is not None:
+        parts.append(f"τ = {number(view.scene.observer.tau, '.4g')} M")
+    return SEPARATOR.join([*parts, readouts["speed"]])

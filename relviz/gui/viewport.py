@@ -30,12 +30,24 @@ from PySide6.QtGui import QAction, QImage, QKeyEvent, QKeySequence, QMouseEvent,
 from PySide6.QtOpenGL import QOpenGLWindow
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
-from relviz.gui.i18n import translate
+from relviz.gui.i18n import number, translate
 from relviz.gui.model import SceneModel, one_line
-from relviz.gui.overlay import Overlay, covered, effect_words, half_titles, paint_labels, paint_overlay
+from relviz.gui.overlay import (
+    LabelLayout,
+    Overlay,
+    covered,
+    effect_words,
+    half_titles,
+    layout_labels,
+    paint_labels,
+    paint_overlay,
+    sky_name,
+)
 from relviz.gui.readout import RayReadout, probe_pixel
-from relviz.sky.labels import ViewLabels, view_labels
-from relviz.physics.camera import MAX_FOV
+from relviz.sky.labels import ViewLabels, einstein_ring, silhouette_edge, view_labels
+from relviz.physics.camera import MAX_FOV, pixel_to_direction
+from relviz.physics.optics import trace
+from relviz.physics.rays import OTHER_SKY, SKY
 from relviz.render.context import GL_FLOOR
 from relviz.render.gl import read_rgb
 from relviz.render.passes import SceneRenderer
@@ -54,6 +66,10 @@ LOOK_SHORTCUTS = (("H", QT_TRANSLATE_NOOP("Viewport", "Look at the hole"), "hole
                   ("B", QT_TRANSLATE_NOOP("Viewport", "Look backward"), "backward"),
                   ("A", QT_TRANSLATE_NOOP("Viewport", "Look away from the hole"), "away"))
 SIDE_LOOKS = ("right", "left")
+STATIC_SIDE_LOOKS = ("forward", "backward")  # a static observer's ±e_t: square to the hole (its "right" is e_r)
+CROSSHAIR_STEP = 0.02  # of the view's width: an arrow key's move of the find-it cross-hair (Shift: 5 times)
+DESCRIBED_NAMES = 8  # the named objects the view's description lists at most
+SHIFT_GRID = (9, 7)  # rays across and down the view whose 1 + z the description quotes
 LOOK_SIDEWAYS = ("S", QT_TRANSLATE_NOOP("Viewport", "Look sideways (again: the other side)"))  # (key, words)
 
 
@@ -78,6 +94,58 @@ def effects_description(scene: Scene) -> str:
     return translate("Viewport", "Effects on: {on}; off: {off}.").format(
         on=", ".join(effect_words(name) for name in on),
         off=", ".join(effect_words(name) for name in EFFECT_ORDER if name not in on))
+
+
+def picture_description(view: View, width: int, height: int) -> str:
+    """What a sighted student sees in a view, for a screen reader: the silhouette's size, the
+    Einstein ring, the named objects in view and the colours of the shifts (1 + z over the view),
+    in the window's language."""
+    parts = []
+    edge, ring = silhouette_edge(view, width, height), einstein_ring(view, width, height)
+    if edge is not None and len(edge.points):
+        low, high = edge.angle_deg
+        parts.append(translate("Viewport", "The black silhouette of the hole is {angle}° across.").format(
+            angle=number(low + high, ".1f")))
+    if ring is not None and len(ring.points):
+        parts.append(translate("Viewport", "The Einstein ring is {angle}° from the hole.").format(
+            angle=number(sum(ring.angle_deg) / 2, ".1f")))
+    labels = view_labels(view, width, height)
+    names = list(dict.fromkeys(sky_name(image.name) for image in labels.images if image.order == 0))
+    if names:
+        parts.append(translate("Viewport", "In view: {names}.").format(names=", ".join(names[:DESCRIBED_NAMES])))
+    shift = shift_range(view, width, height)
+    if shift is not None:
+        parts.append(shift_words(*shift))
+    return " ".join(parts)
+
+
+def shift_range(view: View, width: int, height: int) -> tuple[float, float] | None:
+    """The least and greatest 1 + z of the light from the skies over a grid of the view's pixels;
+    None where no sky is seen or no shift is on."""
+    effects = view.scene.effects
+    if not (effects.doppler or effects.gravitational_shift):
+        return None
+    camera = view.scene.camera
+    xs, ys = (np.linspace(0.5, size - 0.5, count) for size, count in zip((width, height), SHIFT_GRID))
+    x, y = (grid.ravel() for grid in np.meshgrid(xs, ys))
+    local = pixel_to_direction(x, y, width, height, camera.fov, camera.projection) @ view.camera_basis.T
+    rays = trace(view.observer, local, effects, view.scene.spacetime.extension, view.table)
+    shifts = np.asarray(rays.one_plus_z, dtype=float)[np.isin(rays.origin, (SKY, OTHER_SKY))]
+    shifts = shifts[np.isfinite(shifts)]
+    return (float(shifts.min()), float(shifts.max())) if len(shifts) else None
+
+
+def shift_words(low: float, high: float) -> str:
+    """The shifts' colours in words: bluer where 1 + z < 1, redder where it is above 1."""
+    low_text, high_text = number(low, ".2f"), number(high, ".2f")
+    if high < 1.0:
+        return translate("Viewport", "All the light is bluer than at its source: 1 + z from {low} to {high}.").format(
+            low=low_text, high=high_text)
+    if low > 1.0:
+        return translate("Viewport", "All the light is redder than at its source: 1 + z from {low} to {high}.").format(
+            low=low_text, high=high_text)
+    return translate("Viewport", "The light is bluer where 1 + z is below 1 (down to {low}) and redder where it is "
+                                 "above (up to {high}).").format(low=low_text, high=high_text)
 
 
 def wrap_degrees(angle: float) -> float:
@@ -241,7 +309,10 @@ class Viewport(QWidget):
         self.divided: str | None = None  # the effect the divided view (D) compares, or None: one view
         self._halves: tuple[View, list[tuple[Scene, ...]]] | None = None  # the halves' scenes, for a View
         self.labels_on = False
+        self.finding = False  # a find-it task is open: the keyboard's cross-hair (set_finding)
+        self.picture_words = ""  # what the picture shows, for the screen reader (describe_picture)
         self.label_names: tuple[str, ...] | None = None  # None: every object in view
+        self.label_hidden: frozenset = frozenset()  # what a find-it task still asks for (view_labels' hidden)
         self._labels_cache: dict[tuple, ViewLabels] = {}
         self.preview_scale = 1.0
         self.lowest_preview_scale = MIN_PREVIEW_SCALE  # 1: the moving view keeps its full resolution
@@ -302,8 +373,9 @@ class Viewport(QWidget):
 
     def _describe(self) -> None:
         """The view's accessible description (a screen reader speaks it; Qt sends its event when it
-        changes): the step shown and the effect switches."""
-        description = " ".join(part for part in (self.step_words, effects_description(self.model.scene)) if part)
+        changes): the step shown, what the picture shows and the effect switches."""
+        description = " ".join(part for part in (self.step_words, self.picture_words,
+                                                 effects_description(self.model.scene)) if part)
         for widget in (self, self.container):
             widget.setAccessibleDescription(description)
 
@@ -329,10 +401,22 @@ class Viewport(QWidget):
         self.update()
         self._probe_again()
 
-    def set_labels(self, on: bool, names: tuple[str, ...] | None = None) -> None:
-        """Labels over the view (relviz.sky.labels): of ``names`` only, or (None) of every object in view."""
-        self.labels_on, self.label_names = on, names
+    def set_labels(self, on: bool, names: tuple[str, ...] | None = None, hidden=frozenset()) -> None:
+        """Labels over the view (relviz.sky.labels): of ``names`` only, or (None) of every object in
+        view; none of ``hidden`` (a find-it task's targets, until found)."""
+        self.labels_on, self.label_names, self.label_hidden = on, names, frozenset(hidden)
         self.update()
+
+    def set_text_scale(self, scale: float, points: float) -> None:
+        """The room's text size: the labels' and the halves' titles' scale, the heads-up line's points."""
+        self.overlay.text_scale, self.overlay.text_points = scale, points
+        self.update()
+
+    def set_heads_up(self, text: str) -> None:
+        """The heads-up line over the view (r, τ, speed), or "" for none."""
+        if text != self.overlay.heads_up:
+            self.overlay.heads_up = text
+            self.update()
 
     def drawn_views(self, view: View | None = None) -> list[tuple[View, int, int]]:
         """What the view draws: (View, left edge, width) in device pixels, once, or per half."""
@@ -349,12 +433,24 @@ class Viewport(QWidget):
 
     def view_labels(self, view: View, width: int, height: int) -> ViewLabels:
         """The labels of one drawn view (cached for the last views drawn)."""
-        key = (id(view), width, height, self.label_names)
+        key = (id(view), width, height, self.label_names, self.label_hidden)
         if key not in self._labels_cache:
             if len(self._labels_cache) > 8:
                 self._labels_cache.clear()
-            self._labels_cache[key] = view_labels(view, width, height, self.label_names)
+            self._labels_cache[key] = view_labels(view, width, height, self.label_names, self.label_hidden)
         return self._labels_cache[key]
+
+    def label_layouts(self, drawn: list[tuple[View, int, int]] | None = None) -> list[LabelLayout]:
+        """Where the labels of each drawn view go (logical px), clear of what the overlay covers and
+        of each other, each half's inside its half; none with the labels off."""
+        if not self.labels_on:
+            return []
+        ratio = self.devicePixelRatioF()
+        height = self.device_size()[1]
+        taken = covered(self.overlay, self.width(), self.height())
+        return [layout_labels(self.view_labels(view, part_width, height), ratio, left / ratio, part_width,
+                              height / ratio, taken, self.overlay.text_scale)
+                for view, left, part_width in (self.drawn_views() if drawn is None else drawn)]
 
     def paintGL(self) -> None:
         """Draw a frame; never raises (Qt would call it again each frame): a failure is announced
@@ -409,7 +505,8 @@ class Viewport(QWidget):
         """The overlay over the frame in ``target``, with a QPainter of the window's size now (the
         window's own paint device keeps the size of Qt's last paint, stale after a resize)."""
         overlay = self.overlay
-        if not (self.labels_on or overlay.caption or overlay.blank or overlay.strip or self.divided):
+        if not (self.labels_on or overlay.caption or overlay.blank or overlay.strip or self.divided
+                or overlay.heads_up or overlay.crosshair is not None):
             return
         ratio = self.devicePixelRatioF()
         width, height = target.viewport[2:]
@@ -421,11 +518,8 @@ class Viewport(QWidget):
         painter = QPainter(image)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         try:
-            if self.labels_on:
-                avoid = covered(overlay, self.width(), self.height())
-                for view, left, part_width in drawn:
-                    paint_labels(painter, self.view_labels(view, part_width, height), ratio, left / ratio, part_width,
-                                 avoid)
+            for layout in self.label_layouts(drawn):
+                paint_labels(painter, layout)
             paint_overlay(painter, overlay, self.width(), self.height())
         finally:
             painter.end()
@@ -487,6 +581,13 @@ class Viewport(QWidget):
     def _draw_full_quality(self) -> None:
         self._preview = False
         self.update()
+        self.describe_picture()
+
+    def describe_picture(self) -> None:
+        """Say what the still picture shows (picture_description) in the view's description."""
+        width, height = self.device_size()
+        self.picture_words = picture_description(self.model.view, width, height)
+        self._describe()
 
     # -- looking around --------------------------------------------------------------------
     def mousePressEvent(self, event: QMouseEvent) -> None:
@@ -521,7 +622,10 @@ class Viewport(QWidget):
         self._try_update({"camera.fov": float(np.clip(fov, MIN_FOV, MAX_FOV[camera.projection]))})
 
     def keyPressEvent(self, event: QKeyEvent) -> None:
-        """The look keys reach here when the window is not active, so its shortcuts did not fire."""
+        """The look keys reach here when the window is not active, so its shortcuts did not fire; with
+        a find-it task open the arrow keys move a cross-hair and Enter clicks where it is."""
+        if self.finding and self._crosshair_key(event):
+            return
         pressed = QKeySequence(event.keyCombination())
         for action in self.look_actions:
             if action.shortcut() == pressed:
@@ -529,14 +633,43 @@ class Viewport(QWidget):
                 return
         super().keyPressEvent(event)
 
+    ARROWS = {Qt.Key.Key_Left: (-1, 0), Qt.Key.Key_Right: (1, 0), Qt.Key.Key_Up: (0, -1), Qt.Key.Key_Down: (0, 1)}
+
+    def _crosshair_key(self, event: QKeyEvent) -> bool:
+        """Move the find-it cross-hair (arrows; Shift: further) or click where it is (Enter); whether
+        the key was one of those."""
+        width, height = max(self.width(), 1), max(self.height(), 1)
+        if event.key() in self.ARROWS:
+            step = CROSSHAIR_STEP * width * (5 if event.modifiers() & Qt.KeyboardModifier.ShiftModifier else 1)
+            dx, dy = self.ARROWS[event.key()]
+            at = self.overlay.crosshair or QPointF(width / 2, height / 2)
+            self.overlay.crosshair = QPointF(float(np.clip(at.x() + dx * step, 0, width - 1)),
+                                             float(np.clip(at.y() + dy * step, 0, height - 1)))
+            self.probe(self.overlay.crosshair.x(), self.overlay.crosshair.y())
+            self.update()
+            return True
+        if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter) and self.overlay.crosshair is not None:
+            self.clicked.emit(self.overlay.crosshair.x(), self.overlay.crosshair.y(), width, height)
+            return True
+        return False
+
+    def set_finding(self, finding: bool) -> None:
+        """Whether a find-it task is open: the arrow keys then move a cross-hair, Enter clicks there."""
+        self.finding = finding
+        if not finding and self.overlay.crosshair is not None:
+            self.overlay.crosshair = None
+            self.update()
+
     def look(self, look: str) -> None:
         """Turn to a named view, with the drag offsets reset."""
         self._try_update({"camera.look": look, "camera.yaw": 0.0, "camera.pitch": 0.0})
 
     def look_sideways(self) -> None:
-        """Look to the right of the motion, or, when already looking sideways, to the other side."""
+        """Look to the right of the motion, or, when already looking sideways, to the other side; a
+        static observer, whose motion's right is straight away from the hole, looks along ±e_t."""
+        sides = STATIC_SIDE_LOOKS if self.model.view.observer.direction_of_motion is None else SIDE_LOOKS
         current = self.model.scene.camera.look
-        self.look(SIDE_LOOKS[(SIDE_LOOKS.index(current) + 1) % 2] if current in SIDE_LOOKS else SIDE_LOOKS[0])
+        self.look(sides[(sides.index(current) + 1) % 2] if current in sides else sides[0])
 
     def _try_update(self, changes) -> None:
         try:

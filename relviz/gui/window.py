@@ -47,7 +47,7 @@ from relviz.gui.model import SceneModel, one_line
 from relviz.gui.observer_panel import CameraPanel, ObserverPanel
 from relviz.gui.player import Player
 from relviz.gui.plots import PlotsPanel
-from relviz.gui.readout import RayReadout
+from relviz.gui.readout import RayReadout, heads_up_text
 from relviz.gui.viewport import LOOK_SHORTCUTS, LOOK_SIDEWAYS, Frame, Viewport
 from relviz.sky.labels import view_labels
 from relviz.render.panel import DEFAULT_COLUMNS, compared_effect, effect_panel
@@ -62,6 +62,8 @@ WIDE_WINDOW = 1600  # from this width the panels take both sides of the view
 SIDE_FRACTION, SIDE_MIN, SIDE_MAX = 0.33, 330, 440  # a column of panels: a third of the width
 CAPTION_MARGIN = 24
 CAPTION_MAX_SHARE = 0.25  # of the view's area: the presenting caption never covers more
+QUESTION_MAX_SHARE = 0.45  # ... and a prediction's question and choices, which the class reads to vote
+TYPED_STEP_MS = 2000  # a step number's digits count toward Enter for this long after the last
 MIN_CAPTION_SCALE = 0.5  # the caption's text shrinks to this to keep off what the step labels
 CAPTION_POINTS = (22.0, 17.0)  # the caption's title and text at text scale 1
 HELP_WIDTH, HELP_MARGIN, HELP_SCREEN_SHARE = 640, 8, 0.85  # Help ▸ Mouse and keys: px, px, of the screen's height
@@ -76,15 +78,22 @@ VIEW_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Play / pause the step's animation
                for position, name in enumerate(EFFECT_ORDER, start=1)),
              (QT_TRANSLATE_NOOP("MainWindow", "All effects off"), ("0",), "all_effects_off", None),
              (QT_TRANSLATE_NOOP("MainWindow", "Next effect"), ("N",), "next_effect", None),
-             (QT_TRANSLATE_NOOP("MainWindow", "Divide the view: without / with the effect switched on last"), ("D",),
+             (QT_TRANSLATE_NOOP("MainWindow", "Divide the view: without / with the effect the step compares"), ("D",),
               "toggle_divided", None),
              (QT_TRANSLATE_NOOP("MainWindow", "Labels: names at each image, silhouette, Einstein ring, angle scale"),
               ("L",), "toggle_labels", None),
              (QT_TRANSLATE_NOOP("MainWindow", "Larger caption and panel text"), ("Ctrl++", "Ctrl+="), "scale_text", 1),
              (QT_TRANSLATE_NOOP("MainWindow", "Smaller caption and panel text"), ("Ctrl+-",), "scale_text", -1),
-             (QT_TRANSLATE_NOOP("MainWindow", "Restart the step"), ("R",), "restart_step", None))
-PRESENT_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Next step"), ("PgDown", "Right", "Space"), "next_step"),
+             (QT_TRANSLATE_NOOP("MainWindow", "Restart the step"), ("R",), "restart_step", None),
+             (QT_TRANSLATE_NOOP("MainWindow", "Heads-up line on / off: r, proper time τ and speed"), ("I",),
+              "toggle_heads_up", None))
+PRESENT_KEYS = ((QT_TRANSLATE_NOOP("MainWindow", "Next step (on a prediction: the answer first)"),
+                 ("PgDown", "Right", "Space"), "next_step"),
                 (QT_TRANSLATE_NOOP("MainWindow", "Previous step"), ("PgUp", "Left"), "previous_step"),
+                (QT_TRANSLATE_NOOP("MainWindow", "First step"), ("Home",), "first_step"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Last step"), ("End",), "last_step"),
+                (QT_TRANSLATE_NOOP("MainWindow", "Go to step N: its number, then Enter"), ("Return", "Enter"),
+                 "go_to_typed_step"),
                 (QT_TRANSLATE_NOOP("MainWindow", "Caption and effect strip on / off"), ("C",), "toggle_caption"),
                 (QT_TRANSLATE_NOOP("MainWindow", "Blank screen"), ("B",), "toggle_blank"),
                 (QT_TRANSLATE_NOOP("MainWindow", "Leave the presentation"), ("Esc",), "leave_presenting"))
@@ -274,6 +283,7 @@ class ViewArea(QWidget):
         self.caption.setTextFormat(Qt.TextFormat.RichText)
         self.caption.hide()
         self._caption_parts = ("", "", 1.0)
+        self._caption_lines: tuple[str, ...] = ()
         self.avoid: list[tuple[float, float]] = []  # what the step labels: the caption keeps off it
         self.blank = QWidget(self)
         self.blank.setObjectName("presentBlank")
@@ -286,9 +296,11 @@ class ViewArea(QWidget):
         self.layout_.setContentsMargins(margin, margin, margin, margin)
         self.readout.setVisible(not presenting)
 
-    def set_caption(self, title: str, text: str, scale: float) -> None:
-        """The caption's title and text, at a text scale (1: CAPTION_POINTS)."""
+    def set_caption(self, title: str, text: str, scale: float, lines: tuple[str, ...] = ()) -> None:
+        """The caption's title and text, at a text scale (1: CAPTION_POINTS); ``lines`` below them
+        (a prediction's choices) let it cover up to QUESTION_MAX_SHARE of the view."""
         self._caption_parts = (title, text, scale)
+        self._caption_lines = lines
 
     def _caption_html(self, scale: float) -> str:
         title, text, _ = self._caption_parts
@@ -296,7 +308,9 @@ class ViewArea(QWidget):
         # kept together as the narration is: "1 + z", "3.1 M" and French "mot :" never break
         html = (f"<p style='font-size:{title_points:.1f}pt; font-weight:bold; color:#ffd24a'>"
                 f"{keep_together(escape(title))}</p>")
-        return html + (f"<p style='font-size:{text_points:.1f}pt'>{keep_together(escape(text))}</p>" if text else "")
+        html += f"<p style='font-size:{text_points:.1f}pt'>{keep_together(escape(text))}</p>" if text else ""
+        return html + "".join(f"<p style='font-size:{text_points:.1f}pt; margin-left:12px'>"
+                              f"{keep_together(escape(line))}</p>" for line in self._caption_lines)
 
     def place_overlays(self) -> None:
         """The caption along the bottom of the view, or its top where the bottom would cover one of
@@ -314,7 +328,8 @@ class ViewArea(QWidget):
             sides = [QRect(CAPTION_MARGIN, top, width, height)
                      for top in (view.height() - CAPTION_MARGIN - height, CAPTION_MARGIN)]
             covered = [sum(side.contains(round(x), round(y)) for x, y in self.avoid) for side in sides]
-            fits = width * height <= CAPTION_MAX_SHARE * view.width() * view.height()
+            share = QUESTION_MAX_SHARE if self._caption_lines else CAPTION_MAX_SHARE
+            fits = width * height <= share * view.width() * view.height()
             if (fits and (min(covered) == 0 or scale < MIN_CAPTION_SCALE)) or scale < 0.1:
                 break
             scale *= 0.9
@@ -381,7 +396,12 @@ class MainWindow(QMainWindow):
         self.caption_on = True
         self.text_scale = 1.0
         self.labels_chosen = False  # L's state where a step asks for no labels
-        self.last_effect_on: str | None = None  # the effect switched on last: what D compares
+        self.last_effect_on: str | None = None  # the effect switched on last: what D compares where the step says not
+        self.heads_up_chosen: bool | None = None  # I's choice; None: on while the step's animation moves the observer
+        self._typed_step = ""  # the digits typed while presenting, for Enter (go_to_typed_step)
+        self._typed_step_timer = QTimer(self, singleShot=True)
+        self._typed_step_timer.setInterval(TYPED_STEP_MS)
+        self._typed_step_timer.timeout.connect(lambda: setattr(self, "_typed_step", ""))
         self.notes = PresenterNotes(self)
         self.arrange_docks(wide=False)
 
@@ -410,6 +430,8 @@ class MainWindow(QMainWindow):
         self.model.changed.connect(self._on_model_changed)
         self.lesson_panel.step_shown.connect(lambda _name, _index: self._on_step_shown())
         self.lesson_panel.step_spoken.connect(self.viewport.set_step_words)  # the view's screen-reader description
+        self.lesson_panel.task_found.connect(self._show_labels_of_step)
+        self.viewport.set_text_scale(self.text_scale, CAPTION_POINTS[1])
         self._on_model_changed(frozenset({"title"}))
         self.lesson_panel.show_no_lesson(self.tr("Choose a lesson above, or open a scene from the File menu."))
 
@@ -466,8 +488,9 @@ class MainWindow(QMainWindow):
         if presenting == self.presenting:
             return
         self.presenting = presenting
-        self.lesson_panel.ask_predictions = not presenting  # the class predicts aloud; steps show whole
-        if presenting and self.lesson_panel.waiting:  # a step held back for a prediction: show it whole
+        self.lesson_panel.predict_always = presenting  # the class votes on each prediction, answered before or not
+        step = self.current_step()
+        if presenting and step is not None and step.predicting():  # the question first, then the answer
             self.lesson_panel.show_step(self.lesson_panel.step_index)
         if presenting:
             self._panels_before = {name: dock.isVisible() for name, dock in self.docks.items()}
@@ -504,7 +527,30 @@ class MainWindow(QMainWindow):
         self.set_presenting(False)
 
     def next_step(self) -> None:
-        self.lesson_panel.show_step(self.lesson_panel.step_index + 1)
+        """The next step; on a prediction still asked, its answer (the step's switches) first."""
+        if self.lesson_panel.waiting:
+            self.lesson_panel.reveal()
+        else:
+            self.lesson_panel.show_step(self.lesson_panel.step_index + 1)
+
+    def first_step(self) -> None:
+        self.lesson_panel.show_step(0)
+
+    def last_step(self) -> None:
+        if self.lesson_panel.lesson is not None:
+            self.lesson_panel.show_step(len(self.lesson_panel.lesson.steps) - 1)
+
+    def type_step_digit(self, digit: int) -> None:
+        """A digit typed while presenting: part of the step number Enter goes to."""
+        if self.presenting:
+            self._typed_step = (self._typed_step + str(digit))[-3:]
+            self._typed_step_timer.start()
+
+    def go_to_typed_step(self) -> None:
+        """Enter: the step whose number was typed just before (counted from 1)."""
+        typed, self._typed_step = self._typed_step, ""
+        if typed:
+            self.lesson_panel.show_step(int(typed) - 1)
 
     def previous_step(self) -> None:
         self.lesson_panel.show_step(self.lesson_panel.step_index - 1)
@@ -528,7 +574,12 @@ class MainWindow(QMainWindow):
         kept off the images the step labels."""
         step = self.current_step()
         title = self.lesson_panel.caption()[0]
-        self.view_area.set_caption(title, step.caption if step is not None else "", self.text_scale)
+        question = self.lesson_panel.prediction()
+        if question is not None:  # the class votes first: the question and its choices, the answer on the next key
+            lines = tuple(f"{chr(ord('A') + index)}.  {choice}" for index, choice in enumerate(question.choices))
+            self.view_area.set_caption(title, question.prompt, self.text_scale, lines)
+        else:
+            self.view_area.set_caption(title, step.caption if step is not None else "", self.text_scale)
         self.view_area.caption.setVisible(self.presenting and self.caption_on and bool(title))
         self.view_area.avoid = self._labelled_points(step)
         self.view_area.place_overlays()
@@ -556,21 +607,32 @@ class MainWindow(QMainWindow):
                                  for number, name in enumerate(EFFECT_ORDER, start=1)])
 
     def _on_step_shown(self) -> None:
-        """A step's labels come on with it; a step without keeps L's choice. An effect the step
-        switches on is the one D compares."""
+        """A step's labels come on with it; a step without keeps L's choice. A divided view compares
+        what the step says it compares (Step.compared_effect)."""
         step = self.current_step()
-        switched_on = [key.partition(".")[2] for key, value in (step.changes.items() if step else ())
-                       if key.startswith("effects.") and value is True]
-        if switched_on:
-            self.last_effect_on = switched_on[-1]
-            if self.viewport.divided is not None:
-                self.viewport.set_divided(self.last_effect_on)
+        if self.viewport.divided is not None:
+            self.viewport.set_divided(self.compared_effect())
         self.notes.show_step(*self.lesson_panel.caption(), self.lesson_panel.teacher_note())
-        if step is not None and step.labels:
-            self.viewport.set_labels(True, step.labels)
-        else:
-            self.viewport.set_labels(self.labels_chosen)
+        self._show_labels_of_step()
+        self._show_heads_up()
         self._show_caption()
+
+    def _show_labels_of_step(self) -> None:
+        """The step's labels (or L's choice where it names none), without the targets of its find-it
+        tasks not yet done."""
+        step = self.current_step()
+        hidden = self.lesson_panel.open_targets()
+        self.viewport.set_finding(any(not box.found for box in self.lesson_panel.tasks))
+        if step is not None and step.labels:
+            self.viewport.set_labels(True, step.labels, hidden)
+        else:
+            self.viewport.set_labels(self.labels_chosen, None, hidden)
+
+    def compared_effect(self) -> str:
+        """What D compares: the step's own choice, else the effect switched on last, else the last on."""
+        step = self.current_step()
+        chosen = step.compared_effect() if step is not None else None
+        return compared_effect(self.model.scene, chosen or self.last_effect_on)
 
     def show_notes(self) -> None:
         """The presenter's notes window, on the step shown."""
@@ -588,9 +650,11 @@ class MainWindow(QMainWindow):
             self.observer_panel.time.toggle_play()
 
     def toggle_effect(self, name: str) -> None:
+        self.type_step_digit(EFFECT_ORDER.index(name) + 1)
         self.effects_panel.switches[name].submit(not getattr(self.model.scene.effects, name))
 
     def all_effects_off(self) -> None:
+        self.type_step_digit(0)
         self.effects_panel.all_off()
 
     def next_effect(self) -> None:
@@ -602,7 +666,7 @@ class MainWindow(QMainWindow):
         if self.viewport.divided is not None:
             self.viewport.set_divided(None)
         else:
-            self.viewport.set_divided(compared_effect(self.model.scene, self.last_effect_on))
+            self.viewport.set_divided(self.compared_effect())
         self._show_caption()
 
     def toggle_labels(self) -> None:
@@ -612,7 +676,8 @@ class MainWindow(QMainWindow):
         """Labels on or off: the step's own, or (where it names none) of everything in view."""
         step = self.current_step()
         self.labels_chosen = on
-        self.viewport.set_labels(on, step.labels if step is not None and step.labels else None)
+        self.viewport.set_labels(on, step.labels if step is not None and step.labels else None,
+                                 self.lesson_panel.open_targets())
         self._show_caption()
 
     def scale_text(self, direction: int) -> None:
@@ -620,7 +685,21 @@ class MainWindow(QMainWindow):
         index = min(range(len(TEXT_SCALES)), key=lambda i: abs(TEXT_SCALES[i] - self.text_scale))
         self.text_scale = TEXT_SCALES[min(max(index + direction, 0), len(TEXT_SCALES) - 1)]
         self.docks["Lesson"].setStyleSheet(PANEL_TEXT_STYLE.format(points=PANEL_TEXT_POINTS * self.text_scale))
+        self.viewport.set_text_scale(self.text_scale, CAPTION_POINTS[1] * self.text_scale)
         self._show_caption()
+
+    def toggle_heads_up(self) -> None:
+        """I: the heads-up line on or off."""
+        self.heads_up_chosen = not bool(self.viewport.overlay.heads_up)
+        self._show_heads_up()
+
+    def _show_heads_up(self) -> None:
+        """The heads-up line (r, τ, speed relative to the static observer), on I's choice, or by
+        default while the step's animation moves the observer."""
+        step = self.current_step()
+        moving = step is not None and step.animation is not None and step.animation.key.startswith("observer.")
+        on = moving if self.heads_up_chosen is None else self.heads_up_chosen
+        self.viewport.set_heads_up(heads_up_text(self.model.view) if on else "")
 
     def restart_step(self) -> None:
         """R: the step from its start, playing its animation if it has one."""
@@ -689,6 +768,13 @@ class MainWindow(QMainWindow):
             action = QAction(key_words(text), self)
             action.setShortcuts([QKeySequence(key) for key in keys])
             action.triggered.connect(getattr(self, slot))
+            action.setEnabled(False)
+            self.addAction(action)
+            self.present_key_actions.append(action)
+        for digit in range(len(EFFECT_ORDER) + 1, 10):  # the effects' digits count too (toggle_effect)
+            action = QAction(self)
+            action.setShortcut(QKeySequence(str(digit)))
+            action.triggered.connect(lambda _checked=False, digit=digit: self.type_step_digit(digit))
             action.setEnabled(False)
             self.addAction(action)
             self.present_key_actions.append(action)
@@ -830,6 +916,8 @@ class MainWindow(QMainWindow):
                 self.viewport.set_divided(self.last_effect_on)
         if any(key.startswith(("effects.", "spacetime.")) for key in keys):
             self._show_strip()
+        if any(key.startswith(("observer.", "spacetime.")) for key in keys):
+            self._show_heads_up()
         if "title" in keys:
             title = self.model.scene.title
             self.setWindowTitle(f"relviz — {title}" if title else "relviz")

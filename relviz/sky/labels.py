@@ -28,6 +28,7 @@ from relviz.physics.images import (
 from relviz.physics.optics import E_R, trace
 from relviz.physics.rays import SKY, critical_look_angles
 from relviz.render.stars import image_orders
+from relviz.sky.catalog import load_star_catalogue
 from relviz.sky.named import RING, SILHOUETTE, sky_objects
 from relviz.view import View
 
@@ -193,16 +194,36 @@ class ViewLabels:
     scale: list[Curve]
 
 
-def view_labels(view: View, width: int, height: int, names=None) -> ViewLabels:
+# Which background draws each fixed place (relviz.sky.named.SKY_PLACES): the Magellanic Clouds and the
+# Galactic centre are in the Milky Way panorama, the poles are the checkerboard's caps
+PLACE_BACKGROUNDS = {"LMC": "milky-way", "SMC": "milky-way", "Galactic centre": "milky-way",
+                     "north pole": "checkerboard", "south pole": "checkerboard"}
+
+
+def drawn(sky, obj) -> bool:
+    """Whether a scene's sky draws the object: a star when stars are drawn down to its magnitude, a
+    place when the background that shows it is the one drawn."""
+    if obj.hip is None:
+        return PLACE_BACKGROUNDS[obj.name] == sky.background
+    catalogue = load_star_catalogue()
+    index = np.flatnonzero(catalogue.hip == obj.hip)
+    return sky.stars and bool(len(index)) and float(catalogue.vmag[index[0]]) <= sky.star_magnitude_limit
+
+
+def view_labels(view: View, width: int, height: int, names=None, hidden=()) -> ViewLabels:
     """The labels of a view of width × height: every image of the objects whose direct image is in
     the view, or of the objects ``names`` lists (a lesson step's ``labels``), with the curves it
-    lists (default: both); the angle scale always."""
+    lists (default: both); the angle scale always. Only what the scene draws is named (no star
+    without stars, no Magellanic Cloud on the checkerboard); ``hidden`` holds what a find-it task
+    still asks for: curve names, or (name, order) of an image."""
     chosen = None if names is None else set(names)
-    objects = [o for name, o in sky_objects().items() if chosen is None or name in chosen]
+    objects = [o for name, o in sky_objects().items()
+               if (chosen is None or name in chosen) and drawn(view.scene.sky, o)]
     if chosen is None:
         seen = {label.name for label in image_labels(view, objects, width, height, orders=1)}
         objects = [o for o in objects if o.name in seen]
     curves = [curve for name, make in ((SILHOUETTE, silhouette_edge), (RING, einstein_ring))
-              if chosen is None or name in chosen
+              if (chosen is None or name in chosen) and name not in hidden
               for curve in [make(view, width, height)] if curve is not None and len(curve.points)]
-    return ViewLabels(image_labels(view, objects, width, height), curves, angle_scale(view, width, height))
+    images = [image for image in image_labels(view, objects, width, height) if (image.name, image.order) not in hidden]
+    return ViewLabels(images, curves, angle_scale(view, width, height))

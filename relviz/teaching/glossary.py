@@ -115,6 +115,7 @@ COLON = {"en": ": ", "fr": " : "}  # between a term and its meaning
 _TOGETHER = (
     (re.compile(r"\((?:[\d.,/√π²³⁻⁴∞ −+×·]|(?<![^\W\d_])[^\W\d_](?![^\W\d_])){1,24}\)"),
      lambda m: m.group().replace(" ", NO_BREAK).replace("/", "/" + WORD_JOINER)),
+    (re.compile(r"(?<=\w)/(?=[√(\w])"), "/" + WORD_JOINER),  # "r/√(1 − 2/r)" never breaks after its "/"
     (re.compile(r" (?=[:;?!»])|(?<=«) "), NO_BREAK),  # French punctuation stays with its word
     (re.compile(r"1 \+ z"), lambda m: m.group().replace(" ", NO_BREAK)),
     (re.compile(r"(?<=\d) (?=\d{3}\b)"), NO_BREAK),
@@ -125,7 +126,8 @@ _TOGETHER = (
 
 
 def keep_together(text: str) -> str:
-    """The text with no-break spaces inside short bracketed formulas ("√(1 − 2/r)"), in "1 + z",
+    """The text with no-break spaces inside short bracketed formulas ("√(1 − 2/r)"), no break after
+    the "/" of a quotient ("r/√(…)"), in "1 + z",
     between a number and its unit ("3.1 M", "0.954 c"), in "10 000", around the "=" of "r = 3" and
     before French "; : ? !", so that a line never breaks inside them."""
     for pattern, replacement in _TOGETHER:

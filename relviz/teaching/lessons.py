@@ -24,7 +24,7 @@ from typing import Any
 from relviz.physics.orbits import FAR_FACTOR, OrbitParameterError, far_proper_time
 from relviz.teaching.questions import Question, QuestionError, Task, read_questions, read_tasks
 from relviz.resources import resource_dir
-from relviz.scene import FIELDS, Scene, SceneError, field_spec
+from relviz.scene import EFFECT_ORDER, FIELDS, Scene, SceneError, field_spec
 from relviz.scene import flatten_changes  # the dotted keys with_changes applies
 from relviz.scene import io as scene_io
 from relviz.scene.fields import describe, shown
@@ -37,7 +37,7 @@ DEFAULT_STEP = 0
 TAU_KEY = "observer.tau"
 TRAJECTORY_ENDS = ("start", "end")
 LESSON_KEYS = ("title", "summary", "scene", "step")
-STEP_KEYS = ("title", "caption", "labels", "text", "set", "animate")
+STEP_KEYS = ("title", "caption", "labels", "divided", "text", "set", "animate")
 CAPTION_MAX_CHARACTERS = 140  # one or two lines of the presenting caption at 1024×768
 ASKING_KEYS = ("teacher", "question", "task")  # what a step asks of the student: read by _asking
 ANIMATE_KEYS = ("key", "from", "to", "seconds")
@@ -105,6 +105,13 @@ class Step:
     caption: str = ""  # the short caption shown while presenting (the text stays in the panel)
     labels: tuple[str, ...] = ()  # what the view labels on this step (relviz.sky.named.known_names)
     asking: Asking = field(default_factory=lambda: Asking())
+    divided: str = ""  # the effect the step's divided view compares (one of EFFECT_ORDER), or none
+
+    def compared_effect(self) -> str | None:
+        """What the step's divided view (D) compares: its ``divided`` key, else the last effect its
+        ``set`` switches (on or off), else None (the step says nothing of it)."""
+        switched = [key.partition(".")[2] for key in self.changes if key.startswith("effects.")]
+        return self.divided or (switched[-1] if switched else None)
 
     @property
     def questions(self) -> tuple[Question, ...]:
@@ -343,9 +350,12 @@ class _LessonReader:
                              else exc.field) from None
         animation = self._animation(table["animate"], number, scene) if "animate" in table else None
         caption, labels = self._presenting(table, number)
+        divided = table.get("divided", "")
+        if not isinstance(divided, str) or divided and divided not in EFFECT_ORDER:
+            raise self.error(f"expected one of {', '.join(EFFECT_ORDER)}, got {describe(divided)}", number, "divided")
         return Step(title=title, text=text, scene=scene, animation=animation,
                     changes=MappingProxyType(changes), caption=caption, labels=labels,
-                    asking=self._asking(table, number, previous))
+                    asking=self._asking(table, number, previous), divided=divided)
 
     def _presenting(self, table: dict[str, Any], number: int) -> tuple[str, tuple[str, ...]]:
         """The step's presenting caption (at most CAPTION_MAX_CHARACTERS; "" if none) and the names it

@@ -14,7 +14,7 @@ from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QApplication
 
 from relviz.gui.viewport import REFINE_DELAY_MS
-from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, covered, curve_name_box, strip_badges
+from relviz.gui.overlay import CURVE_COLOURS, ON_COLOUR, STRIP_HEIGHT, covered, curve_text, strip_badges
 from relviz.teaching.glossary import keep_together
 from relviz.sky.labels import view_labels
 from relviz.sky.named import CURVES, RING, SILHOUETTE
@@ -32,14 +32,17 @@ def press(qtbot, window, key, modifier=Qt.KeyboardModifier.NoModifier) -> None:
 
 @pytest.fixture
 def presenting(qtbot, window):
-    """present(lesson, step): the window presenting that step (counted from 1), at 1024×768, active."""
-    def present(lesson: str, step: int):
+    """present(lesson, step): the window presenting that step (counted from 1), at 1024×768, active;
+    a prediction's answer shown (``revealed``) or its question still asked."""
+    def present(lesson: str, step: int, revealed: bool = True):
         window.lesson_panel.show_lesson(lesson, step - 1)
         window.resize(1024, 768)
         window.set_presenting(True, full_screen=False)
         window.activateWindow()
         qtbot.waitUntil(window.isActiveWindow, timeout=5000)  # its shortcuts fire from the first key
         qtbot.waitUntil(lambda: window.viewport.size() == window.view_area.size(), timeout=5000)
+        if revealed and window.lesson_panel.waiting:
+            window.next_step()
         return window
 
     return present
@@ -174,7 +177,8 @@ def test_l_draws_the_silhouette_and_the_steps_labels(qtbot, presenting, grab):
     assert view.labels_on and red_pixels(grab(view)) > 200  # the dashed circle round the silhouette
     press(qtbot, window, Qt.Key.Key_L)
     assert red_pixels(grab(view)) == 0
-    press(qtbot, window, Qt.Key.Key_PageDown)  # step 2 labels its silhouette and Einstein ring itself
+    press(qtbot, window, Qt.Key.Key_PageDown)  # step 2 asks its prediction first,
+    press(qtbot, window, Qt.Key.Key_PageDown)  # then labels its silhouette and Einstein ring itself
     assert view.labels_on and view.label_names == ("silhouette", "Einstein ring")
     assert red_pixels(grab(view)) > 200
 
@@ -230,10 +234,9 @@ def test_the_caption_covers_at_most_a_quarter_of_the_view_on_every_step(qtbot, p
             images = view_labels(window.model.view, *size, step.labels).images if step.labels else []
             assert images or not step.labels or any(n in CURVES for n in step.labels), (name, index + 1)
             assert not any(box.contains(round(i.x / ratio), round(i.y / ratio)) for i in images), (name, index + 1)
-            avoid = covered(view.overlay, view.width(), view.height())  # the curves' names: clear of it too
-            curves = view_labels(window.model.view, *size, step.labels).curves if step.labels else []
-            names = [curve_name_box(curve, ratio, 0.0, size[0], avoid) for curve in curves]
-            assert not any(b.intersects(rect) for b in names if b is not None for rect in avoid), (name, index + 1)
+            avoid = covered(view.overlay, view.width(), view.height())  # the labels' names: clear of it too
+            names = [placed.box for layout in view.label_layouts() for placed in layout.texts]
+            assert not any(b.intersects(rect) for b in names for rect in avoid), (name, index + 1)
     image = grab(view).astype(int)  # the last step's caption is drawn where it was placed
     box = window.view_area.caption.geometry().translated(-view.geometry().topLeft())
     inside = image[box.top(): box.bottom(), box.left(): box.right()]
@@ -248,10 +251,11 @@ def test_the_einstein_rings_name_is_drawn_above_the_caption_not_under_it(qtbot, 
     window.show_labels(True)  # the step turns them on (its labels key); this keeps them on whatever it says
     size, ratio = view.device_size(), view.devicePixelRatioF()
     (ring,) = [curve for curve in view_labels(window.model.view, *size, [RING]).curves]
-    avoid = covered(view.overlay, view.width(), view.height())
-    caption = avoid[-1]
-    assert curve_name_box(ring, ratio, 0.0, size[0]).intersects(caption)  # where it went before
-    box = curve_name_box(ring, ratio, 0.0, size[0], avoid)
+    caption = covered(view.overlay, view.width(), view.height())[-1]
+    lower_right = ring.points[np.nanargmax(ring.points[:, 0] + ring.points[:, 1])] / ratio
+    assert caption.contains(*lower_right)  # where its name went first
+    (box,) = [placed.box for layout in view.label_layouts() for placed in layout.texts
+              if placed.text == curve_text(ring)]
     assert not box.intersects(caption)
     image = settled(qtbot, view, grab).astype(int)
     inside = image[int(box.top() * ratio): int(box.bottom() * ratio), int(box.left() * ratio): int(box.right() * ratio)]
