@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import signal
@@ -14,19 +15,21 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from relviz import __version__
+from relviz.outputs import to_stdout
 from relviz.render import RenderNotice
 
 INTERRUPTED = 130  # the shell's status for a command ended by SIGINT (128 + 2)
 BROKEN_PIPE = 141  # and by SIGPIPE (128 + 13)
 ENDING_SIGNALS = tuple(getattr(signal, name) for name in ("SIGTERM", "SIGHUP") if hasattr(signal, name))
-OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",)}
+OUTPUT_ARGUMENTS = {"render": ("output",), "panel": ("output",), "lesson": ("movie", "frames"), "figures": ("out",),
+                    "worksheet": ("output",)}
 
 
 def _probe(args) -> int:
     from relviz.probe import format_probe, probe, probe_json
 
     result = probe(args.observer, args.r, args.look, args.around, args.spacetime, args.method)
-    print(probe_json(result) if args.json else format_probe(result))
+    to_stdout(probe_json(result) if args.json else format_probe(result))
     return 0
 
 
@@ -94,7 +97,7 @@ def _render(args) -> int:
         image = renderer.render(scene)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({width}×{height})"))
+    to_stdout(printable_line(f"wrote {path} ({width}×{height})"))
     return 0
 
 
@@ -103,7 +106,7 @@ def _bench(args) -> int:
 
     width, height = args.size
     result = run_bench(width, height, args.frames)
-    print(json.dumps(result, indent=2) if args.json else format_bench(result))
+    to_stdout(json.dumps(result, indent=2) if args.json else format_bench(result))
     return 0
 
 
@@ -138,34 +141,126 @@ def _panel(args) -> int:
     image = effect_panel(scene, args.size, columns=args.columns, divided=args.divided)
     path = write_png(args.output, image, scene)
     args.written = True
-    print(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
+    to_stdout(printable_line(f"wrote {path} ({image.shape[1]}×{image.shape[0]})"))
     return 0
 
 
 def _lessons(args) -> int:
-    from relviz.teaching.lessons import lesson_names, load_lesson
+    """The shipped lessons (or the FILEs given) listed, one unreadable one said and the rest listed
+    (status 1 if any was unreadable); ``relviz lessons check FILE…`` checks lesson files."""
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
+    from relviz.teaching.lessons import LessonError, lesson_names, load_lesson
 
+    language = _reader_language(args.language)
+    if args.files[:1] == ["check"]:
+        return _check_lessons(args, args.files[1:])
+    for option in ("size", "no_render"):
+        if getattr(args, option) not in (None, False):
+            raise ValueError(f"--{option.replace('_', '-')}: only with relviz lessons check FILE…")
+    names = args.files or lesson_names()
     if args.json:
         from relviz.teaching.worksheet import lessons_json
-        print(lessons_json(args.language))
-        return 0
-    for name in lesson_names():
-        lesson = load_lesson(name)
-        print(f"{name}  ({len(lesson.steps)} steps)  {lesson.title}\n    {lesson.summary}")
-    return 0
+
+        text = lessons_json(language, names)
+        to_stdout(_json_for(sys.stdout, text))
+        return 1 if any("error" in entry for entry in json.loads(text)["lessons"]) else 0
+    status = 0
+    for name in names:
+        try:
+            lesson = load_lesson(name, language)
+        except LessonError as error:
+            to_stdout(printable_line(f"{name}  unreadable: {error}"))
+            status = 1
+            continue
+        steps = translate("CommandLine", QT_TRANSLATE_NOOP("CommandLine", "{count} steps"), language)
+        to_stdout(printable_line(f"{lesson.name}  ({steps.format(count=len(lesson.steps))})  {lesson.title}"))
+        to_stdout(printable_line(f"    {lesson.summary}"))
+    return status
+
+
+def _check_lessons(args, files: list[str]) -> int:
+    """``relviz lessons check FILE…``: each file's findings, one line each, then a line per file;
+    status 1 if any file has an error, 0 with warnings only."""
+    from relviz.teaching.check import RENDER_SIZE, check_lesson
+
+    if not files:
+        raise ValueError("check: give one or more lesson files (relviz lessons check FILE…)")
+    size = args.size or RENDER_SIZE
+    render = None
+    if not args.no_render:
+        from relviz.render.gl import render_scenes
+
+        def render(scenes):
+            return render_scenes(scenes, size)
+
+    status = 0
+    for path in files:
+        report = check_lesson(path, render)
+        for finding in report.findings:
+            to_stdout(printable_line(str(finding)))
+        to_stdout(printable_line(report.summary()))
+        status = max(status, 1 if report.errors else 0)
+    return status
+
+
+def _reader_language(given: str | None) -> str:
+    """The language the command speaks: ``--language`` where given (refused with the list of
+    languages relviz speaks where it has none), else the system's (LANGUAGE, LC_ALL, LANG)."""
+    from relviz.i18n import checked_language, system_language
+    from relviz.teaching.lessons import languages
+
+    return system_language(available=languages()) if given is None else checked_language(given, languages())
+
+
+def shipped_or_file(name: str, language: str = "en") -> str:
+    """A lesson argument: a shipped lesson's name, a unique start of one ("02" → "02_light_bending"),
+    or a lesson file (a name with a suffix or a folder); otherwise a ValueError listing the names."""
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
+    from relviz.teaching.lessons import lesson_names
+
+    names = lesson_names()
+    if name in names or Path(name).suffix or len(Path(name).parts) > 1:
+        return name
+    starting = [shipped for shipped in names if shipped.startswith(name)]
+    if len(starting) == 1:
+        return starting[0]
+    words = (QT_TRANSLATE_NOOP("CommandLine", "{name}: names several lessons: {names}") if starting else
+             QT_TRANSLATE_NOOP("CommandLine", "{name}: no such lesson; the lessons: {names}"))
+    raise ValueError(translate("CommandLine", words, language).format(name=name, names=", ".join(starting or names)))
+
+
+def _json_for(stream, text: str) -> str:
+    """JSON ``text`` as ``stream`` can carry it: as it is where its encoding has every character (UTF-8),
+    else with ``\\uXXXX`` escapes (an ASCII or cp1252 stdout would otherwise write ``\\xb0``, which
+    is not JSON)."""
+    try:
+        text.encode(getattr(stream, "encoding", None) or "utf-8")
+    except (UnicodeEncodeError, LookupError):
+        return json.dumps(json.loads(text), ensure_ascii=True, indent=2)
+    return text
 
 
 def _worksheet(args) -> int:
-    from relviz.teaching.lessons import lesson_names
+    from relviz.i18n import QT_TRANSLATE_NOOP, translate
     from relviz.render.gl import render_scenes
+    from relviz.teaching.lessons import lesson_names
     from relviz.teaching.worksheet import write_worksheet
 
-    if args.name not in lesson_names():
-        _check_readable_file(args.name)
-    path = write_worksheet(args.name, args.output, lambda scenes: render_scenes(scenes, args.size),
-                           answers=args.answers, language=args.language)
+    language = _reader_language(args.language)
+    name = shipped_or_file(args.name, language)
+    if name not in lesson_names():
+        _check_readable_file(name)
+    light = None
+    if args.light:
+        from relviz.render.printed import light_picture
+
+        light = functools.partial(light_picture, language=language)
+    path = write_worksheet(name, args.output, lambda scenes: render_scenes(scenes, args.size),
+                           answers=args.answers, language=language, light=light)
     args.written = True
-    print(f"wrote {path}{' (with answers)' if args.answers else ''}")
+    wrote = (QT_TRANSLATE_NOOP("CommandLine", "wrote {path} (with answers)") if args.answers else
+             QT_TRANSLATE_NOOP("CommandLine", "wrote {path}"))
+    to_stdout(printable_line(translate("CommandLine", wrote, language).format(path=path)))
     return 0
 
 
@@ -183,7 +278,8 @@ def _lesson(args) -> int:
                                     hold=HOLD_SECONDS if args.hold is None else args.hold, captions=args.captions)
     args.written = True
     written = " and ".join(str(path) for path in (args.movie, args.frames) if path)
-    print(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, in {seconds:.1f} s"))
+    to_stdout(printable_line(f"wrote {written}: {frames} frames at {fps:g} fps, {size[0]}×{size[1]}, "
+                             f"in {seconds:.1f} s"))
     return 0
 
 
@@ -203,12 +299,12 @@ def _figures(args) -> int:
     out = check_folder(args.out, "out")
     with staged_folder(out) as staging:
         def report(line: str) -> None:  # progress: the figure is not in --out until all are done
-            print(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1), flush=True)
+            to_stdout(printable_line(line.replace(str(staging), str(out)).replace("wrote ", "rendered ", 1)))
 
         write_figures(numbers, staging, size, report=report)
         names = sorted(path.name for path in staging.iterdir())
     args.written = True
-    print(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
+    to_stdout(printable_line(f"wrote {len(names)} files to {out}: {', '.join(names)}"))
     return 0
 
 
@@ -280,7 +376,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = commands.add_parser("gui", help="open the window (what relviz does without a command)")
     p.add_argument("scene", nargs="?", help="scene to open: TOML, or a PNG that relviz wrote")
-    p.add_argument("--lesson", metavar="NAME", help="open this lesson (default: the welcome lesson)")
+    p.add_argument("--lesson", metavar="NAME",
+                   help="open this lesson: a shipped one's name or a lesson file (default: the welcome lesson)")
     p.add_argument("--step", type=_count(1000), metavar="N", help="the lesson's step, counted from 1")
     p.add_argument("--size", type=parse_size, metavar="WxH", help="window size, e.g. 1280x800")
     p.add_argument("--screenshot", metavar="PATH", type=_png_output,
@@ -311,17 +408,29 @@ def build_parser() -> argparse.ArgumentParser:
                         "doppler, intensity, lensing, gravitational_shift, amplification)")
     p.set_defaults(run=_panel)
 
-    p = commands.add_parser("lessons", help="list the shipped lessons")
+    p = commands.add_parser("lessons", help="list the shipped lessons (or lesson files); check lesson files",
+                            description="relviz lessons [FILE…]: list the shipped lessons, or the lesson files "
+                                        "given. relviz lessons check FILE…: check lesson files as the window "
+                                        "would use them (exit 1 on an error, 0 with warnings listed).")
+    p.add_argument("files", nargs="*", metavar="FILE", help="lesson files (default: the shipped lessons); "
+                                                            "'check FILE…' checks them")
     p.add_argument("--json", action="store_true",
                    help="every lesson with its steps: title, text, teacher note, questions and tasks")
-    p.add_argument("--language", default="en", metavar="LANG", help="the lessons' language (en, fr; default en)")
+    p.add_argument("--language", metavar="LANG",
+                   help="the lessons' language: en, fr (default: the system's language where relviz has it, else en)")
+    p.add_argument("--size", type=parse_size, metavar="WxH",
+                   help="with check: the size each step is rendered at (default 160x120)")
+    p.add_argument("--no-render", action="store_true", help="with check: do not render the steps")
     p.set_defaults(run=_lessons)
 
     p = commands.add_parser("worksheet", help="a printable HTML worksheet of a lesson (one picture per step)")
-    p.add_argument("name", help="a shipped lesson's name (see relviz lessons) or a lesson file")
+    p.add_argument("name", help="a shipped lesson's name or its unique start, e.g. 02 (see relviz lessons), or a lesson file")
     p.add_argument("-o", "--output", required=True, metavar="SHEET.html", help="HTML file to write")
     p.add_argument("--answers", action="store_true", help="the teacher's copy: answers, explanations, notes")
-    p.add_argument("--language", default="en", metavar="LANG", help="the lesson's language (en, fr; default en)")
+    p.add_argument("--language", metavar="LANG",
+                   help="the sheet's language: en, fr (default: the system's language where relviz has it, else en)")
+    p.add_argument("--light", action="store_true",
+                   help="pictures that save ink for print: light sky, hatched silhouette, labels in dark ink")
     p.add_argument("--size", type=parse_size, default=(480, 360), metavar="WxH", help="size of each picture")
     p.set_defaults(run=_worksheet)
 
@@ -329,7 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", help="a shipped lesson's name (see relviz lessons) or a lesson file")
     p.add_argument("--movie", metavar="OUT.mp4", help="H.264 movie to write (.mp4, .m4v, .mov or .mkv)")
     p.add_argument("--frames", metavar="DIR", help="folder for PNG frames, each carrying its scene")
-    p.add_argument("--size", type=parse_size, metavar="WxH", help="frame size (default 320x240; H.264 needs even sizes)")
+    p.add_argument("--size", type=parse_size, metavar="WxH",
+                   help="frame size (default 320x240; H.264 needs even sizes)")
     p.add_argument("--fps", type=float, help="frames per second, 1 to 240 (default 24)")
     p.add_argument("--steps", metavar="N,N", help="steps to render, counted from 1 (default: all)")
     p.add_argument("--hold", type=float, metavar="SECONDS",
@@ -360,17 +470,20 @@ def main(argv: list[str] | None = None) -> int:
             warnings.showwarning = _print_render_notice(args.command, warnings.showwarning)
             warnings.simplefilter("once", RenderNotice)
             status = args.run(args)
-        sys.stdout.flush()  # a closed pipe shows here, not at exit (where Python would end with status 120)
+        to_stdout()  # a closed pipe or a full disk shows here, not at exit (where Python would end with status 120)
         return status
     except KeyboardInterrupt:
         print(printable_line(f"relviz {args.command}: interrupted{_outputs_left(args)}"), file=sys.stderr)
         return INTERRUPTED
     except Ended as ended:
-        print(printable_line(f"relviz {args.command}: ended by {signal.Signals(ended.number).name}{_outputs_left(args)}"),
-              file=sys.stderr)
+        name = signal.Signals(ended.number).name
+        print(printable_line(f"relviz {args.command}: ended by {name}{_outputs_left(args)}"), file=sys.stderr)
         return 128 + ended.number
     except BrokenPipeError:  # whoever read the output stopped (relviz lessons | head -1): end quietly, as cat does
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):  # no descriptor (a test's captured stdout)
+            pass
         return BROKEN_PIPE
     except (ValueError, RuntimeError, OSError, ArithmeticError) as error:  # SceneError etc. name the field or file
         from relviz.outputs import OutputError
