@@ -588,7 +588,9 @@ class MainWindow(QMainWindow):
     def current_step(self):
         """The lesson step shown, or None."""
         panel = self.lesson_panel
-        return panel.lesson.steps[panel.step_index] if panel.lesson is not None else None
+        if panel.lesson is None or not 0 <= panel.step_index < len(panel.lesson.steps):
+            return None  # (between a lesson's loading and its step's showing)
+        return panel.lesson.steps[panel.step_index]
 
     def _show_caption(self) -> None:
         """The caption: the step's title and short caption, while presenting with the caption on,

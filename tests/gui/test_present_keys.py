@@ -9,7 +9,7 @@ from html import escape
 
 import numpy as np
 import pytest
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QApplication
 
@@ -226,6 +226,12 @@ def test_the_caption_covers_at_most_a_quarter_of_the_view_on_every_step(qtbot, p
             window.lesson_panel.show_step(index) if window.lesson_panel.lesson.name == name \
                 else window.lesson_panel.show_lesson(name, index)
             caption = window.view_area.caption
+            if window.lesson_panel.waiting:  # a prediction: its question and choices first, within 45 %
+                question = window.lesson_panel.prediction()
+                assert caption.isVisible() and keep_together(escape(question.prompt)) in caption.text(), (name, index)
+                assert caption.width() * caption.height() <= 0.45 * view.width() * view.height(), (name, index + 1)
+                assert caption.heightForWidth(caption.width()) <= caption.height(), (name, index + 1)
+                window.next_step()  # the reveal
             assert caption.isVisible() and step.caption and keep_together(escape(step.caption)) in caption.text(), (name, index)
             share = caption.width() * caption.height() / (view.width() * view.height())
             assert share <= 0.25, (name, index + 1, share)
@@ -253,9 +259,13 @@ def test_the_einstein_rings_name_is_drawn_above_the_caption_not_under_it(qtbot, 
     (ring,) = [curve for curve in view_labels(window.model.view, *size, [RING]).curves]
     caption = covered(view.overlay, view.width(), view.height())[-1]
     lower_right = ring.points[np.nanargmax(ring.points[:, 0] + ring.points[:, 1])] / ratio
-    assert caption.contains(*lower_right)  # where its name went first
+    named = [placed.text for layout in view.label_layouts() for placed in layout.texts]
+    assert curve_text(ring) not in named  # the step's find-it task asks for the ring: not named before it is found
+    on_ring = ring.points[np.isfinite(ring.points).all(axis=1)][0]
+    assert window.lesson_panel.judge_click(*on_ring, *size).right
     (box,) = [placed.box for layout in view.label_layouts() for placed in layout.texts
               if placed.text == curve_text(ring)]
+    assert QRectF(QPointF(*(lower_right + 4)), box.size()).intersects(caption)  # where its name went first
     assert not box.intersects(caption)
     image = settled(qtbot, view, grab).astype(int)
     inside = image[int(box.top() * ratio): int(box.bottom() * ratio), int(box.left() * ratio): int(box.right() * ratio)]
