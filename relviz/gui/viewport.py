@@ -45,7 +45,7 @@ from relviz.gui.overlay import (
 )
 from relviz.gui.readout import RayReadout, probe_pixel
 from relviz.sky.labels import ViewLabels, einstein_ring, silhouette_edge, view_labels
-from relviz.physics.camera import MAX_FOV, pixel_to_direction
+from relviz.physics.camera import MAX_FOV, look_basis, pixel_to_direction
 from relviz.physics.optics import trace
 from relviz.physics.rays import OTHER_SKY, SKY
 from relviz.render.context import GL_FLOOR
@@ -66,7 +66,7 @@ LOOK_SHORTCUTS = (("H", QT_TRANSLATE_NOOP("Viewport", "Look at the hole"), "hole
                   ("B", QT_TRANSLATE_NOOP("Viewport", "Look backward"), "backward"),
                   ("A", QT_TRANSLATE_NOOP("Viewport", "Look away from the hole"), "away"))
 SIDE_LOOKS = ("right", "left")
-STATIC_SIDE_LOOKS = ("forward", "backward")  # a static observer's ±e_t: square to the hole (its "right" is e_r)
+STATIC_SIDE_LOOKS = ("forward", "backward")  # at rest, "forward" is e_t, square to the hole (its "right" is e_r)
 CROSSHAIR_STEP = 0.02  # of the view's width: an arrow key's move of the find-it cross-hair (Shift: 5 times)
 DESCRIBED_NAMES = 8  # the named objects the view's description lists at most
 SHIFT_GRID = (9, 7)  # rays across and down the view whose 1 + z the description quotes
@@ -447,10 +447,11 @@ class Viewport(QWidget):
             return []
         ratio = self.devicePixelRatioF()
         height = self.device_size()[1]
+        drawn = self.drawn_views() if drawn is None else drawn  # (which sets the halves' titles)
         taken = covered(self.overlay, self.width(), self.height())
         return [layout_labels(self.view_labels(view, part_width, height), ratio, left / ratio, part_width,
                               height / ratio, taken, self.overlay.text_scale)
-                for view, left, part_width in (self.drawn_views() if drawn is None else drawn)]
+                for view, left, part_width in drawn]
 
     def paintGL(self) -> None:
         """Draw a frame; never raises (Qt would call it again each frame): a failure is announced
@@ -667,7 +668,9 @@ class Viewport(QWidget):
     def look_sideways(self) -> None:
         """Look to the right of the motion, or, when already looking sideways, to the other side; a
         static observer, whose motion's right is straight away from the hole, looks along ±e_t."""
-        sides = STATIC_SIDE_LOOKS if self.model.view.observer.direction_of_motion is None else SIDE_LOOKS
+        view = self.model.view
+        right = look_basis("right", motion=view.motion)[:, 2]  # where "right" of the motion looks
+        sides = STATIC_SIDE_LOOKS if abs(right[0]) > 0.99 else SIDE_LOOKS  # straight away from the hole: ±e_t
         current = self.model.scene.camera.look
         self.look(sides[(sides.index(current) + 1) % 2] if current in sides else sides[0])
 

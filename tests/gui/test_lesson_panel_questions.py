@@ -73,13 +73,19 @@ def test_a_prediction_holds_the_switch_and_the_text_until_it_is_answered(window)
     assert not panel.waiting and window.model.scene.effects.doppler
 
 
-def test_presenting_shows_a_predict_step_whole(window):
-    """While presenting the class predicts aloud: the step opens with its switches and caption."""
+def test_presenting_asks_a_prediction_first_then_reveals_on_the_next_key(window):
+    """While presenting the class votes: the step opens on its question (answered before or not),
+    and the next step key shows the answer (the step's switches and caption) before moving on."""
     panel = window.lesson_panel
     window.set_presenting(True, full_screen=False)
     panel.show_lesson("01_special_relativity", 4)
-    assert not panel.waiting and window.model.scene.effects.doppler
+    assert panel.waiting and not window.model.scene.effects.doppler
+    assert panel.prediction().prompt in window.view_area.caption.text()
+    window.next_step()
+    assert not panel.waiting and window.model.scene.effects.doppler and panel.step_index == 4
     assert panel.caption()[1] == panel.lesson.steps[4].text
+    window.next_step()
+    assert panel.step_index == 5
     window.set_presenting(False)
     panel.show_step(4)
     assert panel.waiting and not window.model.scene.effects.doppler
@@ -121,7 +127,9 @@ def test_find_it_clicks_on_the_view_are_judged_by_the_physics(window, qtbot):
     assert window.model.scene == panel.lesson.steps[3].scene  # clicks do not turn the view
 
 
-def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_folder):
+def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_folder, monkeypatch):
+    from PySide6.QtWidgets import QMessageBox
+
     from relviz.gui.window import MainWindow
 
     first = MainWindow(light_scene)
@@ -139,9 +147,15 @@ def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_
     assert panel.step_index == 2
     panel.show_step(0)
     assert outcome(panel.questions[0]).startswith("✔  Answered before: 0.354 c")
-    assert "1 of 3 questions" in panel.done_label.text() and "2 of 5 steps" in panel.done_label.text()
-    panel.reset_action.trigger()
-    assert not panel.questions[0].outcome.isVisible() and "0 of 3 questions" in panel.done_label.text()
+    assert "questions 1 of 3" in panel.done_label.text() and "steps seen 2 of 5" in panel.done_label.text()
+    asked = []  # reset asks first (it forgets every lesson): No keeps the progress, Yes forgets it
+    for answer in (QMessageBox.StandardButton.No, QMessageBox.StandardButton.Yes):
+        monkeypatch.setattr(QMessageBox, "question", lambda *args, answer=answer: asked.append(args) or answer)
+        panel.reset_action.trigger()
+        forgotten = answer == QMessageBox.StandardButton.Yes
+        assert panel.questions[0].outcome.isVisible() != forgotten
+        assert ("questions 0 of 3" if forgotten else "questions 1 of 3") in panel.done_label.text()
+    assert len(asked) == 2
     destroy_now(second)
 
 
