@@ -206,8 +206,8 @@ def layout_labels(labels: ViewLabels, ratio: float, dx: float, width: float, hei
     height is ``height`` (logical px): the curves' names beside their point nearest the upper right
     (the silhouette) or the lower right (the ring), else further along; then the images' names
     beside their circles (the direct images first); then the scale's angles at the rings' tops. A
-    name that fits nowhere clear of ``taken`` is left out (its curve or circle stays); each placed
-    box is added to ``taken``."""
+    name that fits nowhere clear of ``taken`` and of every image's circle is left out (its curve or
+    circle stays); each placed box (and each circle) is added to ``taken``."""
     inside = QRectF(dx, 0.0, width / ratio, height)
     layout = LabelLayout(inside)
     plain, bold = label_font(height, scale), label_font(height, scale, bold=True)
@@ -219,13 +219,17 @@ def layout_labels(labels: ViewLabels, ratio: float, dx: float, width: float, hei
             taken.append(box)
             layout.texts.append(PlacedText(text, box, font, colour))
 
+    images = sorted(labels.images, key=lambda label: label.order)  # the direct images named first
+    for image in images:  # no name over another image's circle
+        centre = QPointF(image.x / ratio + dx, image.y / ratio)
+        taken.append(QRectF(centre - QPointF(LABEL_RADIUS, LABEL_RADIUS), QSizeF(2 * LABEL_RADIUS, 2 * LABEL_RADIUS)))
     for curve in labels.curves:
         layout.curves.append((_path(curve.points, ratio, dx), CURVE_COLOURS[curve.name]))
         where = curve.points[np.isfinite(curve.points).all(axis=1)] / ratio
         preference = where[:, 0] + (1 if curve.name == RING else -1) * where[:, 1]
         add(curve_text(curve), ((x + dx + 4, y + 4) for x, y in where[np.argsort(-preference, kind="stable")]),
             plain, CURVE_COLOURS[curve.name])
-    for image in sorted(labels.images, key=lambda label: label.order):
+    for image in images:
         x, y = image.x / ratio + dx, image.y / ratio
         layout.circles.append(QPointF(x, y))
         text = image_text(image)

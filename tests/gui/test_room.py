@@ -9,11 +9,11 @@ import itertools
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QRectF, Qt
+from PySide6.QtCore import QPointF, QRectF, QSizeF, Qt
 from PySide6.QtGui import QImage, QPainter
 from PySide6.QtWidgets import QApplication, QMessageBox
 
-from relviz.gui.overlay import LABEL_SHARE, covered, paint_labels
+from relviz.gui.overlay import LABEL_RADIUS, LABEL_SHARE, covered, paint_labels
 from relviz.gui.lesson_panel import QUESTIONS_TAB
 from relviz.sky.labels import view_labels
 from relviz.sky.named import RING, SILHOUETTE
@@ -88,9 +88,14 @@ def test_labels_are_readable_grow_with_ctrl_plus_and_never_overlap_on_any_step(q
                     window.next_step()
                 window.show_labels(True)
                 boxes = placed_boxes(view)
-                texts = [placed for layout in view.label_layouts() for placed in layout.texts]
+                layouts = view.label_layouts()
+                texts = [placed for layout in layouts for placed in layout.texts]
                 where = (name, index + 1, scale_steps)
-                assert all(placed.font.pixelSize() >= 0.025 * view.height() * window.text_scale for placed in texts), where
+                share = 0.025 * view.height() * window.text_scale
+                assert all(placed.font.pixelSize() >= share for placed in texts), where
+                circles = [QRectF(centre - QPointF(LABEL_RADIUS, LABEL_RADIUS), QSizeF(2 * LABEL_RADIUS, 2 * LABEL_RADIUS))
+                           for layout in layouts for centre in layout.circles]
+                assert not any(box.intersects(circle) for box in boxes for circle in circles), where
                 assert all(box.height() >= 0.025 * view.height() for box in boxes), where
                 for first, second in itertools.combinations(boxes, 2):
                     assert not first.intersects(second), (where, first, second)
@@ -196,8 +201,6 @@ def test_find_it_targets_are_named_after_the_task_only(window):
     view.overlay.crosshair = None
     view.keyPressEvent(_key(Qt.Key.Key_Right))
     assert view.overlay.crosshair.x() == pytest.approx(view.width() / 2 + CROSSHAIR_STEP * view.width())
-    from PySide6.QtCore import QPointF
-
     view.overlay.crosshair = QPointF(target.x / ratio, target.y / ratio)
     view.keyPressEvent(_key(Qt.Key.Key_Return))
     assert clicks and panel.tasks[0].found
@@ -251,7 +254,8 @@ def test_the_teacher_tab_keeps_every_tab_in_view_and_reads_from_the_top(window):
     QApplication.processEvents()
     assert not panel.tabs.usesScrollButtons()
     bar = panel.tabs.tabBar()
-    assert all(bar.rect().contains(bar.tabRect(index)) for index in range(panel.tabs.count()) if bar.isTabVisible(index))
+    shown = [index for index in range(panel.tabs.count()) if bar.isTabVisible(index)]
+    assert all(bar.rect().contains(bar.tabRect(index)) for index in shown)
     assert panel.teacher.alignment() & Qt.AlignmentFlag.AlignTop
 
 
