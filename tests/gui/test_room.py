@@ -93,7 +93,7 @@ def test_labels_are_readable_grow_with_ctrl_plus_and_never_overlap_on_any_step(q
                 where = (name, index + 1, scale_steps)
                 share = 0.025 * view.height() * window.text_scale
                 assert all(placed.font.pixelSize() >= share for placed in texts), where
-                circles = [QRectF(centre - QPointF(LABEL_RADIUS, LABEL_RADIUS), QSizeF(2 * LABEL_RADIUS, 2 * LABEL_RADIUS))
+                circles = [QRectF(centre - QPointF(LABEL_RADIUS, LABEL_RADIUS), QSizeF(2, 2) * LABEL_RADIUS)
                            for layout in layouts for centre in layout.circles]
                 assert not any(box.intersects(circle) for box in boxes for circle in circles), where
                 assert all(box.height() >= 0.025 * view.height() for box in boxes), where
@@ -259,14 +259,19 @@ def test_the_teacher_tab_keeps_every_tab_in_view_and_reads_from_the_top(window):
     assert panel.teacher.alignment() & Qt.AlignmentFlag.AlignTop
 
 
-def test_the_settings_have_an_organisation(monkeypatch):
-    """relviz.gui.app.application() names the organisation, so the settings (a student's progress)
-    do not land in "Unknown Organization"."""
-    import inspect
+def test_the_settings_have_an_organisation(tmp_path):
+    """The application relviz.gui.app makes names its organisation, so the settings (a student's
+    progress) do not land in "Unknown Organization"."""
+    import os
+    import subprocess
+    import sys
 
-    from relviz.gui import app
-
-    assert 'setOrganizationName("relviz")' in inspect.getsource(app.application)
+    code = ("from relviz.gui.app import application; from PySide6.QtCore import QSettings; "
+            "app = application(); print(app.organizationName(), QSettings().organizationName())")
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen", "HOME": str(tmp_path), "XDG_CONFIG_HOME": str(tmp_path)}
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split() == ["relviz", "relviz"]
 
 
 def test_reset_asks_before_forgetting(window, monkeypatch):

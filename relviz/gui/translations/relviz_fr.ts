@@ -921,6 +921,22 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <source>Play ({seconds} s)</source>
         <translation>Lecture ({seconds}&#xa0;s)</translation>
     </message>
+    <message>
+        <source>Step {number} of {count}: {title}</source>
+        <translation>Étape {number} sur {count}&#xa0;: {title}</translation>
+    </message>
+    <message>
+        <source>Reset progress</source>
+        <translation>Effacer la progression</translation>
+    </message>
+    <message>
+        <source>Forget every answer, task and step done, in every lesson? This cannot be undone.</source>
+        <translation>Oublier toutes les réponses, tâches et étapes faites, dans toutes les leçons&#xa0;? Impossible de revenir en arrière.</translation>
+    </message>
+    <message>
+        <source>Done in this lesson: steps seen {seen} of {steps}, questions {answered} of {questions}, find-it tasks {found} of {tasks}.</source>
+        <translation>Fait dans cette leçon&#xa0;: étapes vues {seen} sur {steps}, questions {answered} sur {questions}, repérages {found} sur {tasks}.</translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>
@@ -1231,6 +1247,30 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
     </message>
+    <message>
+        <source>Divide the view: without / with the effect the step compares</source>
+        <translation>Partager la vue&#xa0;: sans / avec l&apos;effet que l&apos;étape compare</translation>
+    </message>
+    <message>
+        <source>Heads-up line on / off: r, proper time τ and speed</source>
+        <translation>Ligne d&apos;état affichée / masquée&#xa0;: r, temps propre τ et vitesse</translation>
+    </message>
+    <message>
+        <source>Next step (on a prediction: the answer first)</source>
+        <translation>Étape suivante (sur une prédiction&#xa0;: d&apos;abord la réponse)</translation>
+    </message>
+    <message>
+        <source>First step</source>
+        <translation>Première étape</translation>
+    </message>
+    <message>
+        <source>Last step</source>
+        <translation>Dernière étape</translation>
+    </message>
+    <message>
+        <source>Go to step N: its number, then Enter</source>
+        <translation>Aller à l&apos;étape N&#xa0;: son numéro, puis Entrée</translation>
+    </message>
 </context>
 <context>
     <name>ObserverPanel</name>
@@ -1442,6 +1482,30 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <location filename="../lesson_panel.py" line="209"/>
         <source>Answered before: {answer}.</source>
         <translation>Déjà répondu&#xa0;: {answer}.</translation>
+    </message>
+    <message>
+        <source>Hint: {value} is more than twice the answer. Look again at the formula in the step&apos;s text.</source>
+        <translation>Indice&#xa0;: {value} dépasse le double de la réponse. Relisez la formule dans le texte de l&apos;étape.</translation>
+    </message>
+    <message>
+        <source>Hint: {value} is less than half the answer. Look again at the formula in the step&apos;s text.</source>
+        <translation>Indice&#xa0;: {value} est moins de la moitié de la réponse. Relisez la formule dans le texte de l&apos;étape.</translation>
+    </message>
+    <message>
+        <source>Hint: {value} is within a factor of two of the answer. Check the arithmetic and the unit.</source>
+        <translation>Indice&#xa0;: {value} est à moins d&apos;un facteur deux de la réponse. Vérifiez le calcul et l&apos;unité.</translation>
+    </message>
+    <message>
+        <source>Show the answer</source>
+        <translation>Voir la réponse</translation>
+    </message>
+    <message>
+        <source>Show the answer to question {number}</source>
+        <translation>Voir la réponse à la question {number}</translation>
+    </message>
+    <message>
+        <source>The answer: {answer}. {explanation}</source>
+        <translation>La réponse&#xa0;: {answer}. {explanation}</translation>
     </message>
 </context>
 <context>
@@ -1780,6 +1844,30 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <location filename="../viewport.py" line="57"/>
         <source>Look sideways (again: the other side)</source>
         <translation>Regarder de côté (encore&#xa0;: l&apos;autre côté)</translation>
+    </message>
+    <message>
+        <source>The black silhouette of the hole is {angle}° across.</source>
+        <translation>La silhouette noire du trou mesure {angle}&#xa0;° de diamètre apparent.</translation>
+    </message>
+    <message>
+        <source>The Einstein ring is {angle}° from the hole.</source>
+        <translation>L&apos;anneau d&apos;Einstein est à {angle}&#xa0;° du trou.</translation>
+    </message>
+    <message>
+        <source>In view: {names}.</source>
+        <translation>Dans le champ&#xa0;: {names}.</translation>
+    </message>
+    <message>
+        <source>All the light is bluer than at its source: 1 + z from {low} to {high}.</source>
+        <translation>Toute la lumière est plus bleue qu&apos;à sa source&#xa0;: 1 + z de {low} à {high}.</translation>
+    </message>
+    <message>
+        <source>All the light is redder than at its source: 1 + z from {low} to {high}.</source>
+        <translation>Toute la lumière est plus rouge qu&apos;à sa source&#xa0;: 1 + z de {low} à {high}.</translation>
+    </message>
+    <message>
+        <source>The light is bluer where 1 + z is below 1 (down to {low}) and redder where it is above (up to {high}).</source>
+        <translation>La lumière est plus bleue là où 1 + z est inférieur à 1 (jusqu&apos;à {low}) et plus rouge là où il est supérieur (jusqu&apos;à {high}).</translation>
     </message>
 </context>
 <context>
