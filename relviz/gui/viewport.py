@@ -66,7 +66,7 @@ LOOK_SHORTCUTS = (("H", QT_TRANSLATE_NOOP("Viewport", "Look at the hole"), "hole
                   ("B", QT_TRANSLATE_NOOP("Viewport", "Look backward"), "backward"),
                   ("A", QT_TRANSLATE_NOOP("Viewport", "Look away from the hole"), "away"))
 SIDE_LOOKS = ("right", "left")
-STATIC_SIDE_LOOKS = ("forward", "backward")  # at rest, "forward" is e_t, square to the hole (its "right" is e_r)
+ACROSS_LOOKS = ("up", "down")  # ±e_n: sideways where the motion's right is the hole's line (at rest, in a circle)
 CROSSHAIR_STEP = 0.02  # of the view's width: an arrow key's move of the find-it cross-hair (Shift: 5 times)
 DESCRIBED_NAMES = 8  # the named objects the view's description lists at most
 SHIFT_GRID = (9, 7)  # rays across and down the view whose 1 + z the description quotes
@@ -666,11 +666,13 @@ class Viewport(QWidget):
         self._try_update({"camera.look": look, "camera.yaw": 0.0, "camera.pitch": 0.0})
 
     def look_sideways(self) -> None:
-        """Look to the right of the motion, or, when already looking sideways, to the other side; a
-        static observer, whose motion's right is straight away from the hole, looks along ±e_t."""
+        """Look to the right of the motion, or, when already looking sideways, to the other side;
+        where the motion's right is straight away from the hole (a static observer, whose "motion"
+        is e_t, or a circular orbit) that would be A's view and then H's: it looks across the
+        orbit's plane instead (±e_n), square to both the hole and the motion."""
         view = self.model.view
         right = look_basis("right", motion=view.motion)[:, 2]  # where "right" of the motion looks
-        sides = STATIC_SIDE_LOOKS if abs(right[0]) > 0.99 else SIDE_LOOKS  # straight away from the hole: ±e_t
+        sides = ACROSS_LOOKS if abs(right[0]) > 0.99 else SIDE_LOOKS  # right would be A (and left H)
         current = self.model.scene.camera.look
         self.look(sides[(sides.index(current) + 1) % 2] if current in sides else sides[0])
 

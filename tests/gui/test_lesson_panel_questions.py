@@ -16,6 +16,7 @@ from relviz.teaching.lessons import Lesson
 from relviz.physics.camera import direction_to_pixel
 from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.rays import SKY
+from relviz.teaching.glossary import WORD_JOINER, keep_together
 from relviz.teaching.questions import NO_BREAK
 
 from gui_helpers import destroy_now
@@ -30,7 +31,7 @@ def shown_text(label, spaces: bool = True) -> str:
 
 
 def outcome(box) -> str:
-    return box.outcome.text().replace(NO_BREAK, " ")
+    return box.outcome.text().replace(NO_BREAK, " ").replace(WORD_JOINER, "")
 
 
 def test_a_number_and_a_choice_answered_wrong_then_right(window):
@@ -80,7 +81,7 @@ def test_presenting_asks_a_prediction_first_then_reveals_on_the_next_key(window)
     window.set_presenting(True, full_screen=False)
     panel.show_lesson("01_special_relativity", 4)
     assert panel.waiting and not window.model.scene.effects.doppler
-    assert panel.prediction().prompt in window.view_area.caption.text()
+    assert keep_together(panel.prediction().prompt) in window.view_area.caption.text()
     window.next_step()
     assert not panel.waiting and window.model.scene.effects.doppler and panel.step_index == 4
     assert panel.caption()[1] == panel.lesson.steps[4].text
@@ -153,7 +154,7 @@ def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_
         monkeypatch.setattr(QMessageBox, "question", lambda *args, answer=answer: asked.append(args) or answer)
         panel.reset_action.trigger()
         forgotten = answer == QMessageBox.StandardButton.Yes
-        assert panel.questions[0].outcome.isVisible() != forgotten
+        assert panel.questions[0].outcome.isHidden() == forgotten
         assert ("questions 0 of 3" if forgotten else "questions 1 of 3") in panel.done_label.text()
     assert len(asked) == 2
     destroy_now(second)

@@ -68,7 +68,11 @@ def test_keys_choose_the_named_views(qtbot, window):
     window.model.update({"observer.motion": "circular", "observer.r": 8.0, "camera.yaw": 30.0})
     window.activateWindow()
     for key, look in ((Qt.Key.Key_F, "forward"), (Qt.Key.Key_B, "backward"), (Qt.Key.Key_A, "away"),
-                      (Qt.Key.Key_S, "right"), (Qt.Key.Key_S, "left"), (Qt.Key.Key_H, "hole")):
+                      (Qt.Key.Key_S, "up"), (Qt.Key.Key_S, "down"), (Qt.Key.Key_H, "hole")):  # S: across the orbit
+        qtbot.keyClick(window.viewport, key)
+        assert (window.model.scene.camera.look, window.model.scene.camera.yaw) == (look, 0.0)
+    window.model.update({"observer.motion": "free-fall", "observer.r": 8.0, "camera.yaw": 30.0})
+    for key, look in ((Qt.Key.Key_S, "right"), (Qt.Key.Key_S, "left")):  # falling in: the motion's right
         qtbot.keyClick(window.viewport, key)
         assert (window.model.scene.camera.look, window.model.scene.camera.yaw) == (look, 0.0)
 
@@ -141,7 +145,7 @@ def test_the_native_view_window_takes_the_drag_the_wheel_and_the_look_keys(qtbot
     window.activateWindow()
     window.viewport.setFocus()
     qtbot.waitUntil(lambda: QApplication.focusWindow() is surface, timeout=5000)
-    for key, look in ((Qt.Key.Key_F, "forward"), (Qt.Key.Key_S, "right"), (Qt.Key.Key_H, "hole")):
+    for key, look in ((Qt.Key.Key_F, "forward"), (Qt.Key.Key_S, "up"), (Qt.Key.Key_H, "hole")):
         qtbot.keyClick(surface, key)
         assert (window.model.scene.camera.look, window.model.scene.camera.yaw) == (look, 0.0)
 
