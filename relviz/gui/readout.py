@@ -137,10 +137,12 @@ def probe_pixel(view: View, x: float, y: float, width: int, height: int) -> RayR
 
 def heads_up_text(view: View) -> str:
     """The heads-up line while the observer moves: its r and proper time τ and its speed relative to
-    the static observer (the free-falling one inside the horizon), from observer_readouts; in flat
-    spacetime the speed only."""
+    the static observer (from observer_readouts); inside the horizon, where no static observer is,
+    the region instead of a speed; in flat spacetime the speed only."""
     readouts = observer_readouts(view)
     parts = [f"r = {readouts['r']}"] if "r" in readouts else []
     if view.state is not None:
         parts.append(f"τ = {number(view.scene.observer.tau, '.4g')} M")
-    return SEPARATOR.join([*parts, readouts["speed"]])
+    inside = view.state is not None and view.state.region == "II"
+    parts.append(readouts["region"] if inside else readouts["speed"])
+    return SEPARATOR.join(parts)

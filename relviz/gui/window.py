@@ -632,7 +632,6 @@ class MainWindow(QMainWindow):
     def _on_step_shown(self) -> None:
         """A step's labels come on with it; a step without keeps L's choice. A divided view compares
         what the step says it compares (Step.compared_effect)."""
-        step = self.current_step()
         if self.viewport.divided is not None:
             self.viewport.set_divided(self.compared_effect())
         self.notes.show_step(*self.lesson_panel.caption(), self.lesson_panel.teacher_note())

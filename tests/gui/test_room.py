@@ -167,6 +167,12 @@ def test_the_heads_up_line_shows_r_and_tau_while_a_plunge_plays_and_i_toggles_it
     view = window.viewport
     line = view.overlay.heads_up
     assert "r = " in line and "τ = " in line
+    assert "0.5774 c relative to the static observer" in line  # √(2/r) at r = 6, falling from rest far away
+    step = window.lesson_panel.lesson.steps[3]
+    window.model.replace(step.scene_at(0.9 * step.animation.seconds))  # past the horizon: no static observer
+    assert "inside the horizon" in view.overlay.heads_up and "static" not in view.overlay.heads_up
+    r = float(view.overlay.heads_up.split()[2])
+    assert r < 2 and f"{window.model.scene.observer.tau:.4g}" in view.overlay.heads_up
     press(qtbot, window, Qt.Key.Key_I)
     assert view.overlay.heads_up == ""
     press(qtbot, window, Qt.Key.Key_I)
