@@ -64,6 +64,7 @@ WIDE_WINDOW = 1600  # from this width the panels take both sides of the view
 SIDE_FRACTION, SIDE_MIN, SIDE_MAX = 0.33, 330, 440  # a column of panels: a third of the width
 CAPTION_MARGIN = 24
 CAPTION_MAX_SHARE = 0.25  # of the view's area: the presenting caption never covers more
+CAPTION_NARROW = 0.45  # of the view's width: a caption kept off what the step labels at both edges
 QUESTION_MAX_SHARE = 0.45  # ... and a prediction's question and choices, which the class reads to vote
 TYPED_STEP_MS = 2000  # a step number's digits count toward Enter for this long after the last
 MIN_CAPTION_SCALE = 0.5  # the caption's text shrinks to this to keep off what the step labels
@@ -299,6 +300,7 @@ class ViewArea(QWidget):
         self._caption_parts = ("", "", 1.0)
         self._caption_lines: tuple[str, ...] = ()
         self.avoid: list[tuple[float, float]] = []  # what the step labels: the caption keeps off it
+        self.refresh = None  # called on a resize to set avoid again and place the caption (or none)
         self.blank = QWidget(self)
         self.blank.setObjectName("presentBlank")
         self.blank.setStyleSheet("background: black;")
@@ -328,28 +330,37 @@ class ViewArea(QWidget):
 
     def place_overlays(self) -> None:
         """The caption along the bottom of the view, or its top where the bottom would cover one of
-        the points ``avoid`` (view's logical px), as high as its text; its text at the chosen scale,
-        or smaller where it would cover more than CAPTION_MAX_SHARE of the view or, on both sides,
-        one of the points (down to MIN_CAPTION_SCALE; then the side covering fewer). The blank over
-        everything."""
+        the points ``avoid`` (view's logical px), as high as its text; where both would, a narrower
+        caption (CAPTION_NARROW of the width) at the left or right of either edge; its text at the
+        chosen scale, or smaller where it would cover more than CAPTION_MAX_SHARE of the view or,
+        everywhere, one of the points (down to MIN_CAPTION_SCALE; then the full-width side covering
+        fewer). The blank over everything."""
         self.blank.setGeometry(self.rect())
         view = self.viewport.geometry()
-        width = max(1, view.width() - 2 * CAPTION_MARGIN)
+        full = max(1, view.width() - 2 * CAPTION_MARGIN)
+        narrow = max(1, round(CAPTION_NARROW * full))
+        spans = ((CAPTION_MARGIN, full), (CAPTION_MARGIN, narrow), (view.width() - CAPTION_MARGIN - narrow, narrow))
         scale = self._caption_parts[2]
+        share = QUESTION_MAX_SHARE if self._caption_lines else CAPTION_MAX_SHARE
         while True:
             self.caption.setText(self._caption_html(scale))
-            height = max(1, min(self.caption.heightForWidth(width), view.height() - 2 * CAPTION_MARGIN))
-            sides = [QRect(CAPTION_MARGIN, top, width, height)
-                     for top in (view.height() - CAPTION_MARGIN - height, CAPTION_MARGIN)]
-            covered = [sum(side.contains(round(x), round(y)) for x, y in self.avoid) for side in sides]
-            share = QUESTION_MAX_SHARE if self._caption_lines else CAPTION_MAX_SHARE
-            fits = width * height <= share * view.width() * view.height()
-            if (fits and (min(covered) == 0 or scale < MIN_CAPTION_SCALE)) or scale < 0.1:
+            places = []  # (box, at top, points covered, fits)
+            for left, width in spans:
+                needed, room = self.caption.heightForWidth(width), view.height() - 2 * CAPTION_MARGIN
+                height = max(1, min(needed, room))
+                fits = needed <= room and width * height <= share * view.width() * view.height()
+                for at_top, top in ((False, view.height() - CAPTION_MARGIN - height), (True, CAPTION_MARGIN)):
+                    box = QRect(left, top, width, height)
+                    places.append((box, at_top, sum(box.contains(round(x), round(y)) for x, y in self.avoid), fits))
+            clear = [place for place in places if place[3] and place[2] == 0]
+            if clear:
+                box, at_top = clear[0][:2]
+                break
+            if (places[0][3] and scale < MIN_CAPTION_SCALE) or scale < 0.1:
+                box, at_top = min(places[:2], key=lambda place: place[2])[:2]  # full width, the side covering fewer
                 break
             scale *= 0.9
-        at_top = covered[1] < covered[0]
-        top = sides[1 if at_top else 0].top()
-        self.caption.setGeometry(QRect(view.left() + CAPTION_MARGIN, view.top() + top, width, height))
+        self.caption.setGeometry(box.translated(view.topLeft()))
         self.caption.raise_()
         self.blank.raise_()
         # the view is a native window over these widgets: it paints what they would show over it
@@ -360,7 +371,10 @@ class ViewArea(QWidget):
     def resizeEvent(self, event) -> None:
         super().resizeEvent(event)
         self._fit_readout()
-        self.place_overlays()
+        if self.refresh is not None:  # what the step labels moved with the view's size: the caption follows
+            self.refresh()
+        else:
+            self.place_overlays()
 
     def _fit_readout(self) -> None:
         """The ray line as high as the longest readout needs at this width, whatever it shows now: the
@@ -385,6 +399,7 @@ class MainWindow(QMainWindow):
         self.readout.setObjectName("rayReadout")
         self.readout.setWordWrap(True)
         self.view_area = ViewArea(self.viewport, self.readout)
+        self.view_area.refresh = lambda: self._show_caption() if self.presenting else self.view_area.place_overlays()
         self.setCentralWidget(self.view_area)
 
         self.lesson_panel = LessonPanel(self.model, self.player)

@@ -300,3 +300,19 @@ def test_task_targets_name_the_silhouette_the_ring_and_a_stars_image():
     targets = set().union(*(task_targets(task) for step in lesson.steps for task in step.tasks))
     assert {SILHOUETTE, RING} <= targets
     assert LABEL_SHARE >= 0.025
+
+
+def test_a_caption_kept_off_labelled_images_at_both_edges_narrows_instead_of_shrinking(qtbot, presenting):
+    """05 step 1 at 1920×1080 labels images of HIP 32548 at the top and the bottom of the view: the
+    caption goes to a corner at its full text size (22 pt) rather than shrinking to unreadable; the
+    window's resize (1024×768 to 1920×1080) moves what it keeps off."""
+    window = presenting("05_multiple_images", 1)
+    window.resize(1920, 1080)
+    view = window.viewport
+    qtbot.waitUntil(lambda: view.size() == window.view_area.size() and window.width() == 1920, timeout=5000)
+    caption = window.view_area.caption
+    box = caption.geometry().translated(-view.geometry().topLeft())
+    points = window.view_area.avoid
+    assert any(y < view.height() / 4 for _, y in points) and any(y > 3 * view.height() / 4 for _, y in points)
+    assert not any(box.contains(round(x), round(y)) for x, y in points)
+    assert "font-size:22.0pt" in caption.text() and box.width() < 0.5 * view.width()
