@@ -116,7 +116,7 @@ def picture_description(view: View, width: int, height: int) -> str:
     shift = shift_range(view, width, height)
     if shift is not None:
         parts.append(shift_words(*shift))
-    return " ".join(parts)
+    return " ".join(part for part in parts if part)
 
 
 def shift_range(view: View, width: int, height: int) -> tuple[float, float] | None:
@@ -138,6 +138,11 @@ def shift_range(view: View, width: int, height: int) -> tuple[float, float] | No
 def shift_words(low: float, high: float) -> str:
     """The shifts' colours in words: bluer where 1 + z < 1, redder where it is above 1."""
     low_text, high_text = number(low, ".2f"), number(high, ".2f")
+    if low_text == high_text:  # one shift over the whole view (a static observer's gravitational one)
+        words = (QT_TRANSLATE_NOOP("Viewport", "All the light is bluer than at its source: 1 + z = {value}.")
+                 if high < 1.0 else
+                 QT_TRANSLATE_NOOP("Viewport", "All the light is redder than at its source: 1 + z = {value}."))
+        return translate("Viewport", words).format(value=low_text) if low_text != number(1.0, ".2f") else ""
     if high < 1.0:
         return translate("Viewport", "All the light is bluer than at its source: 1 + z from {low} to {high}.").format(
             low=low_text, high=high_text)

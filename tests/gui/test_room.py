@@ -242,6 +242,10 @@ def test_the_view_describes_what_is_in_the_picture(window):
     view.describe_picture()
     description = view.accessibleDescription()
     assert "silhouette" in description and "Sirius" in description and "Einstein ring" in description
+    r = window.model.scene.observer.r  # a static observer at r = 30: the edge at sin α = 3√3/r · √(1 − 2/r)
+    across = 2 * np.degrees(np.arcsin(3 * np.sqrt(3) / r * np.sqrt(1 - 2 / r)))
+    assert f"is {across:.1f}° across" in description
+    assert f"bluer than at its source: 1 + z = {np.sqrt(1 - 2 / r):.2f}" in description  # light falling in
 
 
 def test_small_words_one_space_after_the_colon_and_formulas_kept_together(window):

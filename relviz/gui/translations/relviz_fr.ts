@@ -1869,6 +1869,14 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <source>The light is bluer where 1 + z is below 1 (down to {low}) and redder where it is above (up to {high}).</source>
         <translation>La lumière est plus bleue là où 1 + z est inférieur à 1 (jusqu&apos;à {low}) et plus rouge là où il est supérieur (jusqu&apos;à {high}).</translation>
     </message>
+    <message>
+        <source>All the light is bluer than at its source: 1 + z = {value}.</source>
+        <translation>Toute la lumière est plus bleue qu&apos;à sa source&#xa0;: 1 + z = {value}.</translation>
+    </message>
+    <message>
+        <source>All the light is redder than at its source: 1 + z = {value}.</source>
+        <translation>Toute la lumière est plus rouge qu&apos;à sa source&#xa0;: 1 + z = {value}.</translation>
+    </message>
 </context>
 <context>
     <name>Worksheet</name>
