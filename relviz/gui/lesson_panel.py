@@ -140,15 +140,16 @@ def shown_number(value: float) -> str:
 
 
 def numeric_hint(question: Question, value: float) -> str:
-    """After wrong numbers, how far the last one is from the answer, in the window's language: more
-    than twice it, less than half, or within a factor of two (a slip in the arithmetic or the unit)."""
+    """After wrong numbers, how far the last one is from the answer, in the window's language: of
+    the wrong sign, more than twice it, less than half, or within a factor of two (a slip in the
+    arithmetic or the unit)."""
     ratio = value / question.answer if question.answer else math.inf
-    if ratio > 2 or ratio < -2:
-        words = translate("QuestionBox", "Hint: {value} is more than twice the answer. Look again at the "
-                                         "formula in the step's text.")
-    elif abs(ratio) < 0.5:
-        words = translate("QuestionBox", "Hint: {value} is less than half the answer. Look again at the "
-                                         "formula in the step's text.")
+    if ratio < 0:
+        words = translate("QuestionBox", "Hint: {value} has the wrong sign.")
+    elif ratio > 2:
+        words = translate("QuestionBox", "Hint: {value} is more than twice the answer. Look again at the step's text.")
+    elif ratio < 0.5:
+        words = translate("QuestionBox", "Hint: {value} is less than half the answer. Look again at the step's text.")
     else:
         words = translate("QuestionBox", "Hint: {value} is within a factor of two of the answer. Check the "
                                          "arithmetic and the unit.")

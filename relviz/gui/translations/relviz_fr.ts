@@ -1484,12 +1484,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Déjà répondu&#xa0;: {answer}.</translation>
     </message>
     <message>
-        <source>Hint: {value} is more than twice the answer. Look again at the formula in the step&apos;s text.</source>
-        <translation>Indice&#xa0;: {value} dépasse le double de la réponse. Relisez la formule dans le texte de l&apos;étape.</translation>
+        <source>Hint: {value} is more than twice the answer. Look again at the step&apos;s text.</source>
+        <translation>Indice&#xa0;: {value} dépasse le double de la réponse. Relisez le texte de l&apos;étape.</translation>
     </message>
     <message>
-        <source>Hint: {value} is less than half the answer. Look again at the formula in the step&apos;s text.</source>
-        <translation>Indice&#xa0;: {value} est moins de la moitié de la réponse. Relisez la formule dans le texte de l&apos;étape.</translation>
+        <source>Hint: {value} is less than half the answer. Look again at the step&apos;s text.</source>
+        <translation>Indice&#xa0;: {value} est moins de la moitié de la réponse. Relisez le texte de l&apos;étape.</translation>
     </message>
     <message>
         <source>Hint: {value} is within a factor of two of the answer. Check the arithmetic and the unit.</source>
@@ -1506,6 +1506,10 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     <message>
         <source>The answer: {answer}. {explanation}</source>
         <translation>La réponse&#xa0;: {answer}. {explanation}</translation>
+    </message>
+    <message>
+        <source>Hint: {value} has the wrong sign.</source>
+        <translation>Indice&#xa0;: {value} n&apos;a pas le bon signe.</translation>
     </message>
 </context>
 <context>
