@@ -27,7 +27,7 @@ from scipy.optimize import brentq, minimize_scalar
 from relviz.physics.images import angle_from_radial, image_azimuth, in_radial_plane, seen_velocity, to_observer
 from relviz.physics.optics import E_R, tangential_unit, trace
 from relviz.physics.orbits import CircularOrbit
-from relviz.physics.rays import SKY, critical_look_angles, sky_azimuth
+from relviz.physics.rays import critical_look_angles, sky_azimuth
 from relviz.scene import Scene
 from relviz.view import View
 
@@ -237,12 +237,43 @@ def _period(sight: _Sight, name: str, far: bool = False) -> float:
     return proper * state.ut_cov / (1.0 - 2.0 / state.r) if far else proper
 
 
+def _orbit_setting(sight: _Sight, name: str, field: str) -> float:
+    """A parameter of the observer's orbit as the scene sets it (rₚ, v∞), where its motion has one."""
+    from relviz.scene.model import TRAJECTORY_PARAMETERS
+
+    motion = sight.scene.observer.motion
+    if field not in TRAJECTORY_PARAMETERS.get(motion, ()):
+        having = [key for key, fields in TRAJECTORY_PARAMETERS.items() if field in fields]
+        raise PlaceholderError(name, f"only a {' or '.join(having)} orbit has observer.{field} (this is {motion})")
+    return float(getattr(sight.scene.observer, field))
+
+
 def _one_plus_z(sight: _Sight, name: str, where: str) -> float:
     return sight.light(sight.direction(where), name)
 
 
+def _intensity(sight: _Sight, name: str, where: str) -> float:
+    """(1 + z)⁻⁴: the bolometric intensity of that light over what a distant observer at rest sees."""
+    return _one_plus_z(sight, name, where) ** -4
+
+
 def _image(sight: _Sight, name: str, object_name: str, k: str) -> float:
     return sight.from_hole(sight.star_image(object_name, int(k), name))
+
+
+def _image_from_edge(sight: _Sight, name: str, object_name: str, k: str) -> float:
+    return _image(sight, name, object_name, k) - _silhouette(sight, name)
+
+
+def _image_magnitude(sight: _Sight, name: str, object_name: str, k: str) -> float:
+    """The image's magnitude minus the star's as seen unlensed from far away, at rest:
+    −2.5 log₁₀(f (1 + z)⁻⁴), the blueshift counted where the scene's intensity effect is on."""
+    direction = sight.star_image(object_name, int(k), name)
+    rays = trace(sight.view.observer, direction[None], sight.scene.effects, sight.scene.spacetime.extension)
+    flux = float(rays.amplification[0])
+    if sight.scene.effects.intensity:
+        flux *= float(rays.one_plus_z[0]) ** -4
+    return -2.5 * math.log10(flux)
 
 
 def _image_amplification(sight: _Sight, name: str, object_name: str, k: str) -> float:
@@ -254,6 +285,8 @@ def _image_amplification(sight: _Sight, name: str, object_name: str, k: str) -> 
 _MEANINGS = (
     ("r", "the observer's Schwarzschild radius r", "M", 3, lambda s, n: s.r, True),
     ("tau", "the observer's proper time τ on its trajectory", "M", 1, _tau, True),
+    ("fov", "the camera's field of view: the view's full horizontal opening angle", "°", 1,
+     lambda s, n: float(s.scene.camera.fov), True),
     ("speed", "the observer's speed relative to the static observer there (inside the horizon: to the "
               "free fall from rest at infinity)", "c", 2, _speed, False),
     ("silhouette", "the silhouette's angular radius, from the hole's centre (Synge: sin α = 3√3 √(1 − 2/r)/r "
@@ -271,6 +304,14 @@ _MEANINGS = (
     ("one_plus_z.<where>", "1 + z of the light seen at the view's centre, ahead along the motion, behind, "
                            "or from straight away from the hole (where: centre, ahead, behind, away)", "", 3,
      _one_plus_z, False),
+    ("z.<where>", "the redshift z = (1 + z) − 1 of that light (negative: a blueshift)", "", 3,
+     lambda s, n, where: _one_plus_z(s, n, where) - 1.0, False),
+    ("intensity.<where>", "(1 + z)⁻⁴ of that light: its bolometric intensity over what a distant observer at "
+                          "rest sees (where: centre, ahead, behind, away)", "", 2, _intensity, False),
+    ("periastron", "the periastron rₚ of a parabolic or hyperbolic orbit (observer.r_periastron)", "M", 3,
+     lambda s, n: _orbit_setting(s, n, "r_periastron"), True),
+    ("v_infinity", "the speed at infinity v∞ of a hyperbolic orbit (observer.v_infinity)", "c", 3,
+     lambda s, n: _orbit_setting(s, n, "v_infinity"), False),
     ("period", "one circular orbit's proper time 2π r²/L", "M", 1, _period, False),
     ("period.far", "one circular orbit as timed from far away (the coordinate time 2π r^(3/2))", "M", 1,
      lambda s, n: _period(s, n, far=True), False),
@@ -278,6 +319,11 @@ _MEANINGS = (
                          "(k = 0 the direct image, 1 the first ghost on the other side …)", "°", 1, _image, False),
     ("image.<Name>.<k>.f", "the lensing amplification f of that image (its solid-angle ratio)", "", 2,
      _image_amplification, False),
+    ("image.<Name>.<k>.from_edge", "how far outside the silhouette's edge that image lies", "°", 2,
+     _image_from_edge, False),
+    ("image.<Name>.<k>.mag", "the image's magnitude minus the star's seen unlensed from far away at rest: "
+                             "−2.5 log₁₀(f (1 + z)⁻⁴), the blueshift counted where the intensity effect is on "
+                             "(negative: brighter)", "", 2, _image_magnitude, False),
 )
 PLACEHOLDERS: Mapping[str, Placeholder] = MappingProxyType({
     pattern: Placeholder(pattern, meaning, unit, decimals, compute, trim)
