@@ -935,7 +935,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
     </message>
     <message>
         <source>Done in this lesson: steps seen {seen} of {steps}, questions {answered} of {questions}, find-it tasks {found} of {tasks}.</source>
-        <translation>Fait dans cette leçon&#xa0;: étapes vues {seen} sur {steps}, questions {answered} sur {questions}, repérages {found} sur {tasks}.</translation>
+        <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
 </context>
 <context>
