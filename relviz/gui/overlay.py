@@ -144,9 +144,9 @@ def _path(points: np.ndarray, ratio: float, dx: float) -> QPainterPath:
 
 def label_font(height: float, scale: float = 1.0, bold: bool = False) -> QFont:
     """The labels' font: LABEL_SHARE of the view's height (logical px) at text scale 1, growing with
-    the room's text size (Ctrl +)."""
+    the room's text size (Ctrl +) and never below it (Ctrl − leaves them readable from the back)."""
     font = QFont("DejaVu Sans")
-    font.setPixelSize(max(1, math.ceil(LABEL_SHARE * height * scale)))
+    font.setPixelSize(max(1, math.ceil(LABEL_SHARE * height * max(scale, 1.0))))
     font.setBold(bold)
     return font
 

@@ -103,6 +103,10 @@ def test_labels_are_readable_grow_with_ctrl_plus_and_never_overlap_on_any_step(q
                 assert not any(box.intersects(rect) for box in boxes for rect in avoid), where
                 checked += len(boxes)
     assert window.text_scale > 1.2 and checked > 50
+    for _ in range(6):  # Ctrl − down to the smallest text: the labels stay at their floor
+        press(qtbot, window, Qt.Key.Key_Minus, Qt.KeyboardModifier.ControlModifier)
+    assert window.text_scale < 1 and all(placed.font.pixelSize() >= 0.025 * view.height()
+                                         for layout in view.label_layouts() for placed in layout.texts)
 
 
 def test_labels_name_only_what_the_sky_draws(window):
