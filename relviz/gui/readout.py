@@ -141,3 +141,16 @@ def probe_pixel(view: View, x: float, y: float, width: int, height: int) -> RayR
         from_centre_deg=angle_from_centre(direction),
         from_hole_deg=angle_from_hole(view, local),
     )
+
+
+def heads_up_text(view: View) -> str:
+    """The heads-up line while the observer moves: its r and proper time τ and its speed relative to
+    the static observer (from observer_readouts); inside the horizon, where no static observer is,
+    the region instead of a speed; in flat spacetime the speed only."""
+    readouts = observer_readouts(view)
+    parts = [f"r = {readouts['r']}"] if "r" in readouts else []
+    if view.state is not None:
+        parts.append(f"τ = {number(view.scene.observer.tau, '.4g')} M")
+    inside = view.state is not None and view.state.region == "II"
+    parts.append(readouts["region"] if inside else readouts["speed"])
+    return SEPARATOR.join(parts)
