@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from relviz import __version__
-from relviz.outputs import to_stdout
+from relviz.outputs import printable_line, to_stdout
 from relviz.render import RenderNotice
 
 INTERRUPTED = 130  # the shell's status for a command ended by SIGINT (128 + 2)
@@ -545,7 +545,11 @@ def main(argv: list[str] | None = None) -> int:
     standard_streams()
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if args.command == "lessons" and extra and not any(word.startswith("-") for word in extra):
+            args.files += extra  # relviz lessons check --no-render FILE…: files after an option
+        elif extra:
+            parser.parse_args(argv)  # the unknown arguments refused in one line
         if args.command is None:
             args = parser.parse_args(["gui"])
     except SystemExit as done:  # --help, --version, or a bad argument (already reported in one line)
@@ -576,13 +580,6 @@ def main(argv: list[str] | None = None) -> int:
         left = "" if isinstance(error, OutputError) else _outputs_left(args)
         print(printable_line(f"relviz {args.command}: error: {error}{left}"), file=sys.stderr)
         return 2
-
-
-def printable_line(text: str) -> str:
-    """``text`` with every character that is not printable (newlines, tabs, terminal escapes such as
-    ESC ] 0 ; … BEL, the line and paragraph separators) written as its Python escape: a message
-    quoting a file's text stays one line and cannot retitle or clear the terminal."""
-    return "".join(char if char.isprintable() else char.encode("unicode_escape").decode("ascii") for char in text)
 
 
 def standard_streams() -> None:

@@ -22,11 +22,10 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import QApplication
 
-from relviz.cli import printable_line
 from relviz.gui.i18n import install_translators, system_language, window_languages
 from relviz.gui.lesson_panel import shipped_lesson
 from relviz.teaching.lessons import DEFAULT_LESSON, DEFAULT_STEP, Lesson, LessonError, languages, lesson_names
-from relviz.outputs import atomic_file, to_stdout
+from relviz.outputs import atomic_file, printable_line, to_stdout
 
 FIRST_FRAME_TIMEOUT_MS = 180_000
 GL_START_TIMEOUT_MS = 20_000  # the view's OpenGL must have started by then (it takes < 1 s here)
@@ -290,7 +289,7 @@ def run(scene_path: str | None = None, lesson: str | None = None, step: int | No
             print(printable_line(f"relviz gui: error: {window.message.text()}"), file=sys.stderr)
             return 2
     else:
-        window.lesson_panel.ask_predictions = not (screenshot or present)  # a picture of the step as it is
+        window.lesson_panel.ask_predictions = present or not screenshot  # a picture of the step as it is
         window.lesson_panel.set_language(language if language in languages() else "en")
         if is_lesson_path(name):
             window.open_lesson(name, DEFAULT_STEP if step is None else step - 1)

@@ -84,6 +84,14 @@ class RayReadout:
             parts.append(f"φ∞ = {number(self.phi_inf_deg, '.2f')}°")
         return SEPARATOR.join(parts)
 
+    def school_text(self) -> str:
+        """The readout in plain words, for a school lesson (relviz.teaching.school), in the window's language."""
+        from PySide6.QtCore import QLocale
+
+        from relviz.teaching.school import school_readout
+
+        return school_readout(self, QLocale().name().split("_")[0])
+
 
 def observer_readouts(view: View) -> dict[str, str]:
     """What the observer measures, in words: its r, speed and γ relative to the effects frame (the
@@ -133,3 +141,16 @@ def probe_pixel(view: View, x: float, y: float, width: int, height: int) -> RayR
         from_centre_deg=angle_from_centre(direction),
         from_hole_deg=angle_from_hole(view, local),
     )
+
+
+def heads_up_text(view: View) -> str:
+    """The heads-up line while the observer moves: its r and proper time τ and its speed relative to
+    the static observer (from observer_readouts); inside the horizon, where no static observer is,
+    the region instead of a speed; in flat spacetime the speed only."""
+    readouts = observer_readouts(view)
+    parts = [f"r = {readouts['r']}"] if "r" in readouts else []
+    if view.state is not None:
+        parts.append(f"τ = {number(view.scene.observer.tau, '.4g')} M")
+    inside = view.state is not None and view.state.region == "II"
+    parts.append(readouts["region"] if inside else readouts["speed"])
+    return SEPARATOR.join(parts)

@@ -27,7 +27,7 @@ from relviz.teaching.placeholders import PlaceholderError, answer_value, resolve
 from relviz.teaching.questions import Question, QuestionError, Task, read_questions, read_tasks
 from relviz.teaching.toml_lines import key_lines, line_of
 from relviz.resources import resource_dir
-from relviz.scene import FIELDS, Scene, SceneError, field_spec
+from relviz.scene import EFFECT_ORDER, FIELDS, Scene, SceneError, field_spec
 from relviz.scene import flatten_changes  # the dotted keys with_changes applies
 from relviz.scene import io as scene_io
 from relviz.scene.fields import describe, shown
@@ -42,7 +42,7 @@ TRAJECTORY_ENDS = ("start", "end")
 LESSON_KEYS = ("title", "summary", "level", "scene", "step")
 LEVELS = ("university", "school")
 """Whom a lesson speaks to (its ``level``, the first by default): the chooser groups the lessons by it."""
-STEP_KEYS = ("title", "caption", "labels", "text", "set", "animate")
+STEP_KEYS = ("title", "caption", "labels", "divided", "text", "set", "animate")
 CAPTION_MAX_CHARACTERS = 140  # one or two lines of the presenting caption at 1024×768
 
 
@@ -130,6 +130,14 @@ class Step:
     caption: str = ""  # the short caption shown while presenting (the text stays in the panel)
     labels: tuple[str, ...] = ()  # what the view labels on this step (relviz.sky.named.known_names)
     asking: Asking = field(default_factory=lambda: Asking())
+    divided: str = ""  # the effect the step's divided view compares (one of EFFECT_ORDER), or none
+
+    def compared_effect(self) -> str | None:
+        """What the step's divided view (D) compares: its ``divided`` key, else the last effect its
+        ``set`` switches (on or off), else None (the step says nothing of it)."""
+        switched = [key.partition(".")[2] for key in self.changes if key.startswith("effects.")]
+        return self.divided or (switched[-1] if switched else None)
+
     template: Step | None = None  # the step as written, its {placeholders} unresolved (None: this is it)
 
     @property
@@ -196,9 +204,24 @@ def resolved(lesson: Lesson, language: str = "en", source: str | None = None) ->
     way of writing them): the scene at the start of the step ({name@end}: at the end of its
     animation); a numeric answer "{ring}" gets that number. Each step keeps its ``template``; an
     error names ``source`` (default: the lesson's file)."""
-    steps = tuple(resolved_step(step.template or step, number, source or str(lesson.path), language)
-                  for number, step in enumerate(lesson.steps, start=1))
+    source = source or str(lesson.path)
+    try:
+        steps = tuple(resolved_step(step.template or step, number, source, language)
+                      for number, step in enumerate(lesson.steps, start=1))
+    except LessonError as error:  # on the line of the field's key in the file it came from
+        raise _on_its_line(error) from None
     return dataclasses.replace(lesson, steps=steps)
+
+
+def _on_its_line(error: LessonError) -> LessonError:
+    """The error with the line of its step's field in its file (``error.source``), where it has none."""
+    if error.line is not None:
+        return error
+    try:
+        lines = key_lines(scene_io.read_text(Path(error.source)))
+    except (SceneError, OSError):  # the file is gone or unreadable now: the error as it is
+        return error
+    return LessonError(error.source, error.message, error.step, error.field, line_of(lines, error.step, error.field))
 
 
 def resolved_step(step: Step, number: int, source: str, language: str = "en") -> Step:
@@ -348,7 +371,7 @@ def _lesson_path(path_or_name: str | Path) -> Path:
     if isinstance(path_or_name, Path) or candidate.suffix or len(candidate.parts) > 1:
         return candidate
     path = resource_dir("lessons") / f"{path_or_name}.toml"
-    if not path.is_file():
+    if not path.is_file() and not path.is_symlink() and not path.exists():  # else the reader says what it is
         raise LessonError(path_or_name, f"no such lesson; shipped: {', '.join(lesson_names())}")
     return path
 
@@ -472,9 +495,12 @@ class _LessonReader:
                              else exc.field) from None
         animation = self._animation(table["animate"], number, scene) if "animate" in table else None
         caption, labels = self._presenting(table, number)
+        divided = table.get("divided", "")
+        if not isinstance(divided, str) or divided and divided not in EFFECT_ORDER:
+            raise self.error(f"expected one of {', '.join(EFFECT_ORDER)}, got {describe(divided)}", number, "divided")
         return Step(title=title, text=text, scene=scene, animation=animation,
                     changes=MappingProxyType(changes), caption=caption, labels=labels,
-                    asking=self._asking(table, number, previous))
+                    asking=self._asking(table, number, previous), divided=divided)
 
     def _presenting(self, table: dict[str, Any], number: int) -> tuple[str, tuple[str, ...]]:
         """The step's presenting caption (at most CAPTION_MAX_CHARACTERS; "" if none) and the names it
@@ -512,7 +538,8 @@ class _LessonReader:
         for index, task in enumerate(tasks, start=1):
             if task.find in ("image", "ring") and task.order > MAX_TASK_ORDER:
                 raise self.error(f"expected an order of at most {MAX_TASK_ORDER}, got {task.order}: no image of a "
-                                 "higher order is drawn, so the task could never be found", number, f"task {index}.order")
+                                 "higher order is drawn, so the task could never be found", number,
+                                 f"task {index}.order")
         self._check_asked_words(questions, tasks, number)
         if any(question.predict for question in questions) and not table.get("set"):
             raise self.error("a predict question needs the step's set: it is applied after the answer",

@@ -16,6 +16,7 @@ from relviz.teaching.lessons import Lesson
 from relviz.physics.camera import direction_to_pixel
 from relviz.physics.images import image_directions, seen_velocity, to_observer
 from relviz.physics.rays import SKY
+from relviz.teaching.glossary import WORD_JOINER, keep_together
 from relviz.teaching.questions import NO_BREAK
 
 from gui_helpers import destroy_now
@@ -30,7 +31,7 @@ def shown_text(label, spaces: bool = True) -> str:
 
 
 def outcome(box) -> str:
-    return box.outcome.text().replace(NO_BREAK, " ")
+    return box.outcome.text().replace(NO_BREAK, " ").replace(WORD_JOINER, "")
 
 
 def test_a_number_and_a_choice_answered_wrong_then_right(window):
@@ -73,13 +74,19 @@ def test_a_prediction_holds_the_switch_and_the_text_until_it_is_answered(window)
     assert not panel.waiting and window.model.scene.effects.doppler
 
 
-def test_presenting_shows_a_predict_step_whole(window):
-    """While presenting the class predicts aloud: the step opens with its switches and caption."""
+def test_presenting_asks_a_prediction_first_then_reveals_on_the_next_key(window):
+    """While presenting the class votes: the step opens on its question (answered before or not),
+    and the next step key shows the answer (the step's switches and caption) before moving on."""
     panel = window.lesson_panel
     window.set_presenting(True, full_screen=False)
     panel.show_lesson("01_special_relativity", 4)
-    assert not panel.waiting and window.model.scene.effects.doppler
+    assert panel.waiting and not window.model.scene.effects.doppler
+    assert keep_together(panel.prediction().prompt) in window.view_area.caption.text()
+    window.next_step()
+    assert not panel.waiting and window.model.scene.effects.doppler and panel.step_index == 4
     assert panel.caption()[1] == panel.lesson.steps[4].text
+    window.next_step()
+    assert panel.step_index == 5
     window.set_presenting(False)
     panel.show_step(4)
     assert panel.waiting and not window.model.scene.effects.doppler
@@ -108,20 +115,24 @@ def test_find_it_clicks_on_the_view_are_judged_by_the_physics(window, qtbot):
     wrong_place = sirius_image_pixel(window, 0)  # the other image: not the one asked for
     clicks = []
     window.viewport.clicked.connect(lambda *args: clicks.append(args))
-    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, wrong_place)
+    nowhere = QPoint(5, 5)  # the corner: neither image
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, nowhere)
     qtbot.waitUntil(lambda: len(clicks) == 1)
-    assert outcome(first) == "✘  Not there. " + first.task.hint and not first.found
-    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, true_place)
-    qtbot.waitUntil(lambda: len(clicks) == 2)
-    assert outcome(first) == "✔  Found it. " + first.task.explain.replace(NO_BREAK, " ") and first.found
-    assert not second.outcome.isVisible()  # the next click goes to the next task
+    assert outcome(first) == "✘  Not there. " + first.task.hint and not first.found  # a miss: said on the first
+    assert not second.outcome.isVisible()
     QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, wrong_place)
+    qtbot.waitUntil(lambda: len(clicks) == 2)
+    assert outcome(second).startswith("✔  Found it.") and second.found  # the first open task does not block it
+    assert not first.found
+    QTest.mouseClick(window.viewport.surface, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, true_place)
     qtbot.waitUntil(lambda: len(clicks) == 3)
-    assert outcome(second).startswith("✔  Found it.") and second.found
+    assert outcome(first) == "✔  Found it. " + first.task.explain.replace(NO_BREAK, " ") and first.found
     assert window.model.scene == panel.lesson.steps[3].scene  # clicks do not turn the view
 
 
-def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_folder):
+def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_folder, monkeypatch):
+    from PySide6.QtWidgets import QMessageBox
+
     from relviz.gui.window import MainWindow
 
     first = MainWindow(light_scene)
@@ -139,9 +150,15 @@ def test_progress_survives_a_restart_of_the_window(qtbot, light_scene, settings_
     assert panel.step_index == 2
     panel.show_step(0)
     assert outcome(panel.questions[0]).startswith("✔  Answered before: 0.354 c")
-    assert "1 of 3 questions" in panel.done_label.text() and "2 of 5 steps" in panel.done_label.text()
-    panel.reset_action.trigger()
-    assert not panel.questions[0].outcome.isVisible() and "0 of 3 questions" in panel.done_label.text()
+    assert "questions 1 of 3" in panel.done_label.text() and "steps seen 2 of 5" in panel.done_label.text()
+    asked = []  # reset asks first (it forgets every lesson): No keeps the progress, Yes forgets it
+    for answer in (QMessageBox.StandardButton.No, QMessageBox.StandardButton.Yes):
+        monkeypatch.setattr(QMessageBox, "question", lambda *args, answer=answer: asked.append(args) or answer)
+        panel.reset_action.trigger()
+        forgotten = answer == QMessageBox.StandardButton.Yes
+        assert panel.questions[0].outcome.isHidden() == forgotten
+        assert ("questions 0 of 3" if forgotten else "questions 1 of 3") in panel.done_label.text()
+    assert len(asked) == 2
     destroy_now(second)
 
 

@@ -272,3 +272,55 @@ def test_a_short_lesson_name_is_its_unique_start_or_a_list_of_the_names(tmp_path
         assert main(["worksheet", name, "-o", str(tmp_path / "s.html")]) == 2
         error = capsys.readouterr().err.strip()
         assert len(error.splitlines()) == 1 and all(n in error for n in listed)
+
+
+def test_a_printed_step_never_leaves_its_heading_alone_at_the_foot_of_a_page():
+    """Each step's heading and its first picture are one block the print stylesheet keeps whole, and a
+    heading never ends a page (a school sheet printed from Chromium left "Step 2" alone under step 1)."""
+    import re
+
+    from relviz.teaching.worksheet import STYLE, worksheet_html
+
+    page = worksheet_html(load_lesson("21_school_every_star_twice"), False, Recorder())
+    steps = page.split('<section class="step">')[1:]
+    assert len(steps) == 3
+    for step in steps:
+        assert re.match(r'<div class="opening"><h2>[^<]*</h2><figure>.*?</figure></div>', step, re.DOTALL), step[:200]
+    printed = STYLE.split("@media print", 1)[1]
+    assert re.search(r"\.opening[^{]*\{[^}]*break-inside: avoid", printed)
+    assert re.search(r"h2 \{[^}]*break-after: avoid", printed)
+
+
+def test_printed_labels_never_overlap_and_stay_inside_the_picture():
+    """--light: on every labelled step of every lesson, at the worksheet's picture size, no two printed
+    labels' boxes meet, none covers another's marker, and each lies inside the picture; a star's name
+    sits beside its own marker (lesson 21 step 2 printed "silhouette" across "LMC (3)")."""
+    from relviz.fonts import label_font
+    from relviz.render.printed import label_boxes
+    from relviz.view import View
+
+    width, height = 480, 360  # relviz worksheet's --size default
+    font = label_font(max(11, round(height * 0.035)))
+    checked = 0
+    for name in lesson_names():
+        for number, step in enumerate(load_lesson(name).steps, start=1):
+            if not step.labels:
+                continue
+            placed = label_boxes(View.from_scene(step.scene_at(0.0)), step.labels, width, height, font)
+            boxes = [where.box for _, where in placed]
+            markers = [where.marker for _, where in placed if where.marker is not None]
+            for index, (text, where) in enumerate(placed):
+                left, top, right, bottom = where.box
+                assert 0 <= left and 0 <= top and right <= width and bottom <= height, (name, number, text)
+                for other in boxes[index + 1:]:
+                    assert not (left < other[2] and other[0] < right and top < other[3] and other[1] < bottom), \
+                        (name, number, text)
+                for x, y in markers:
+                    if where.marker != (x, y):
+                        covers = left < x + 4 and x - 4 < right and top < y + 4 and y - 4 < bottom
+                        assert not covers, (name, number, text)
+                if where.marker is not None:  # beside its own marker
+                    x, y = where.marker
+                    assert min(abs(left - x), abs(right - x), abs(top - y), abs(bottom - y)) < 12
+            checked += len(placed)
+    assert checked > 40
