@@ -608,32 +608,32 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>EffectInText</name>
     <message>
-        <location filename="../overlay.py" line="40"/>
+        <location filename="../overlay.py" line="42"/>
         <source>aberration</source>
         <translation>aberration</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="41"/>
+        <location filename="../overlay.py" line="43"/>
         <source>Doppler shift</source>
         <translation>décalage Doppler</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="42"/>
+        <location filename="../overlay.py" line="44"/>
         <source>intensity</source>
         <translation>intensité</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="43"/>
+        <location filename="../overlay.py" line="45"/>
         <source>light bending</source>
         <translation>déviation de la lumière</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="44"/>
+        <location filename="../overlay.py" line="46"/>
         <source>gravitational shift</source>
         <translation>décalage gravitationnel</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="45"/>
+        <location filename="../overlay.py" line="47"/>
         <source>amplification</source>
         <translation>amplification</translation>
     </message>
@@ -1076,7 +1076,7 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>KeysHelp</name>
     <message>
-        <location filename="../window.py" line="193"/>
+        <location filename="../window.py" line="203"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
@@ -1084,192 +1084,195 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>LessonPanel</name>
     <message>
+        <location filename="../lesson_panel.py" line="57"/>
         <source>For schools (ages 14–18), without formulas</source>
         <translation>Pour le collège et le lycée (14–18 ans), sans formules</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="263"/>
+        <location filename="../lesson_panel.py" line="328"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="268"/>
+        <location filename="../lesson_panel.py" line="329"/>
         <source>Choose a lesson; it opens where you left it</source>
         <translation>Choisissez une leçon&#xa0;; elle s&apos;ouvre là où vous l&apos;avez laissée</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="272"/>
+        <location filename="../lesson_panel.py" line="333"/>
         <source>Choose a lesson</source>
         <translation>Choisissez une leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="280"/>
+        <location filename="../lesson_panel.py" line="341"/>
         <source>Step text</source>
         <translation>Texte de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="283"/>
+        <location filename="../lesson_panel.py" line="344"/>
         <source>Glossary entry</source>
         <translation>Entrée du glossaire</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="286"/>
+        <location filename="../lesson_panel.py" line="348"/>
         <source>Teacher note</source>
         <translation>Note pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="288"/>
+        <location filename="../lesson_panel.py" line="350"/>
         <source>Progress in this lesson</source>
         <translation>Progression dans cette leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="297"/>
+        <location filename="../lesson_panel.py" line="359"/>
         <source>Text</source>
         <translation>Texte</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="298"/>
+        <location filename="../lesson_panel.py" line="360"/>
         <source>Questions</source>
         <translation>Questions</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="299"/>
+        <location filename="../lesson_panel.py" line="361"/>
         <source>Teacher</source>
         <translation>Enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="301"/>
+        <location filename="../lesson_panel.py" line="365"/>
         <source>Step text, questions and teacher notes</source>
         <translation>Texte de l&apos;étape, questions et notes pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="302"/>
+        <location filename="../lesson_panel.py" line="366"/>
         <source>Previous</source>
         <translation>Précédente</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="302"/>
+        <location filename="../lesson_panel.py" line="366"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="304"/>
+        <location filename="../lesson_panel.py" line="368"/>
         <source>Next</source>
         <translation>Suivante</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="304"/>
+        <location filename="../lesson_panel.py" line="368"/>
         <source>Next step</source>
         <translation>Étape suivante</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="307"/>
+        <location filename="../lesson_panel.py" line="371"/>
         <source>Play the step&apos;s animation</source>
         <translation>Lancer l&apos;animation de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="311"/>
+        <location filename="../lesson_panel.py" line="375"/>
         <source>Restart this step from its start</source>
         <translation>Reprendre cette étape depuis son début</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="312"/>
+        <location filename="../lesson_panel.py" line="376"/>
         <source>Restart step</source>
         <translation>Reprendre l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="315"/>
+        <location filename="../lesson_panel.py" line="379"/>
         <source>Teacher notes</source>
         <translation>Notes pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="318"/>
+        <location filename="../lesson_panel.py" line="382"/>
         <source>Reset progress (forget every answer, task and step done)</source>
         <translation>Remettre à zéro la progression (oublier réponses, tâches et étapes faites)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="322"/>
+        <location filename="../lesson_panel.py" line="386"/>
         <source>More: teacher notes, reset progress</source>
         <translation>Plus&#xa0;: notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="323"/>
+        <location filename="../lesson_panel.py" line="387"/>
         <source>Teacher notes, reset progress</source>
         <translation>Notes pour l&apos;enseignant, remise à zéro de la progression</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="350"/>
         <source>Step {number} of {count}:  {title}</source>
-        <translation>Étape {number} sur {count}&#xa0;:  {title}</translation>
+        <translation type="vanished">Étape {number} sur {count}&#xa0;:  {title}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="357"/>
+        <location filename="../lesson_panel.py" line="429"/>
         <source>{name} (cannot be read)</source>
         <translation>{name} (illisible)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="366"/>
+        <location filename="../lesson_panel.py" line="448"/>
         <source>My lessons</source>
         <translation>Mes leçons</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="421"/>
+        <location filename="../lesson_panel.py" line="502"/>
         <source>No lesson</source>
         <translation>Aucune leçon</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="436"/>
+        <location filename="../lesson_panel.py" line="517"/>
         <source>This lesson cannot be read</source>
         <translation>Cette leçon ne peut pas être lue</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="472"/>
+        <location filename="../lesson_panel.py" line="553"/>
         <source>{lesson}, step {number} of {count}: {title}.</source>
         <translation>{lesson}, étape {number} sur {count}&#xa0;: {title}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="478"/>
+        <location filename="../lesson_panel.py" line="559"/>
         <source>Predict first: answer the question below. The step&apos;s view and its text follow your answer.</source>
         <translation>Prédisez d&apos;abord&#xa0;: répondez à la question ci-dessous. La vue de l&apos;étape et son texte suivront votre réponse.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="483"/>
+        <location filename="../lesson_panel.py" line="564"/>
         <source>No teacher note for this step.</source>
         <translation>Pas de note pour l&apos;enseignant à cette étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="560"/>
+        <location filename="../lesson_panel.py" line="660"/>
         <source>Questions ({count})</source>
         <translation>Questions ({count})</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="583"/>
         <source>Done in this lesson: {seen} of {steps} steps seen, {answered} of {questions} questions, {found} of {tasks} tasks.</source>
-        <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
+        <translation type="vanished">Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="605"/>
+        <location filename="../lesson_panel.py" line="742"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="606"/>
+        <location filename="../lesson_panel.py" line="743"/>
         <source>Play ({seconds} s)</source>
         <translation>Lecture ({seconds}&#xa0;s)</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="414"/>
         <source>Step {number} of {count}: {title}</source>
         <translation>Étape {number} sur {count}&#xa0;: {title}</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="670"/>
         <source>Reset progress</source>
         <translation>Effacer la progression</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="671"/>
         <source>Forget every answer, task and step done, in every lesson? This cannot be undone.</source>
         <translation>Oublier toutes les réponses, tâches et étapes faites, dans toutes les leçons&#xa0;? Impossible de revenir en arrière.</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="720"/>
         <source>Done in this lesson: steps seen {seen} of {steps}, questions {answered} of {questions}, find-it tasks {found} of {tasks}.</source>
         <translation>Fait dans cette leçon&#xa0;: étapes vues {seen}/{steps}, questions {answered}/{questions}, tâches {found}/{tasks}.</translation>
     </message>
@@ -1277,360 +1280,364 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="75"/>
+        <location filename="../window.py" line="78"/>
         <source>Play / pause the step&apos;s animation (proper time where it has none)</source>
         <translation>Lecture / pause de l&apos;animation de l&apos;étape (le temps propre si elle n&apos;en a pas)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="77"/>
+        <location filename="../window.py" line="80"/>
         <source>{effect} on / off</source>
         <translation>{effect}&#xa0;: activer / désactiver</translation>
     </message>
     <message>
-        <location filename="../window.py" line="79"/>
+        <location filename="../window.py" line="82"/>
         <source>All effects off</source>
         <translation>Désactiver tous les effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="80"/>
+        <location filename="../window.py" line="83"/>
         <source>Next effect</source>
         <translation>Effet suivant</translation>
     </message>
     <message>
-        <location filename="../window.py" line="81"/>
         <source>Divide the view: without / with the effect switched on last</source>
-        <translation>Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
+        <translation type="vanished">Partager la vue&#xa0;: sans / avec le dernier effet activé</translation>
     </message>
     <message>
-        <location filename="../window.py" line="83"/>
+        <location filename="../window.py" line="86"/>
         <source>Labels: names at each image, silhouette, Einstein ring, angle scale</source>
         <translation>Étiquettes&#xa0;: noms sur chaque image, silhouette, anneau d&apos;Einstein, échelle des angles</translation>
     </message>
     <message>
-        <location filename="../window.py" line="85"/>
+        <location filename="../window.py" line="88"/>
         <source>Larger caption and panel text</source>
         <translation>Légende et texte des panneaux plus grands</translation>
     </message>
     <message>
-        <location filename="../window.py" line="86"/>
+        <location filename="../window.py" line="89"/>
         <source>Smaller caption and panel text</source>
         <translation>Légende et texte des panneaux plus petits</translation>
     </message>
     <message>
-        <location filename="../window.py" line="87"/>
+        <location filename="../window.py" line="90"/>
         <source>Restart the step</source>
         <translation>Recommencer l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../window.py" line="88"/>
         <source>Next step</source>
-        <translation>Étape suivante</translation>
+        <translation type="vanished">Étape suivante</translation>
     </message>
     <message>
-        <location filename="../window.py" line="89"/>
+        <location filename="../window.py" line="95"/>
         <source>Previous step</source>
         <translation>Étape précédente</translation>
     </message>
     <message>
-        <location filename="../window.py" line="90"/>
+        <location filename="../window.py" line="100"/>
         <source>Caption and effect strip on / off</source>
         <translation>Afficher / masquer la légende et le bandeau des effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="91"/>
+        <location filename="../window.py" line="101"/>
         <source>Blank screen</source>
         <translation>Écran noir</translation>
     </message>
     <message>
-        <location filename="../window.py" line="92"/>
+        <location filename="../window.py" line="102"/>
         <source>Leave the presentation</source>
         <translation>Quitter la présentation</translation>
     </message>
     <message>
-        <location filename="../window.py" line="94"/>
+        <location filename="../window.py" line="104"/>
         <source>Play / pause proper time (while presenting: the next step)</source>
         <translation>Lecture / pause du temps propre (en présentation&#xa0;: l&apos;étape suivante)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="96"/>
+        <location filename="../window.py" line="106"/>
         <source>Hide / show the panels</source>
         <translation>Masquer / afficher les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="97"/>
+        <location filename="../window.py" line="107"/>
         <source>Present</source>
         <translation>Présenter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="98"/>
+        <location filename="../window.py" line="108"/>
         <source>Presenter&apos;s notes: the step&apos;s full text in a window</source>
         <translation>Notes du présentateur&#xa0;: le texte complet de l&apos;étape dans une fenêtre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="121"/>
+        <location filename="../window.py" line="131"/>
         <source>&lt;b&gt;Mouse&lt;/b&gt;: drag the view to look around; the wheel zooms (field of view). The line under the view tells where the ray under the cursor comes from.</source>
         <translation>&lt;b&gt;Souris&lt;/b&gt;&#xa0;: faites glisser la vue pour regarder autour de vous&#x202f;; la molette zoome (champ de vision). La ligne sous la vue indique d&apos;où vient le rayon sous le curseur.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="123"/>
+        <location filename="../window.py" line="133"/>
         <source>&lt;b&gt;Presenting&lt;/b&gt; (F5); the keys above still work, but B:</source>
         <translation>&lt;b&gt;En présentation&lt;/b&gt; (F5)&#x202f;; les touches ci-dessus restent actives, sauf B&#xa0;:</translation>
     </message>
     <message>
-        <location filename="../window.py" line="369"/>
+        <location filename="../window.py" line="398"/>
         <source>Move the mouse over the view to read where its light comes from.</source>
         <translation>Passez la souris sur la vue pour lire d&apos;où vient sa lumière.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="386"/>
+        <location filename="../window.py" line="416"/>
         <source>Lesson</source>
         <translation>Leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="387"/>
+        <location filename="../window.py" line="417"/>
         <source>Effects</source>
         <translation>Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="388"/>
+        <location filename="../window.py" line="418"/>
         <source>Observer</source>
         <translation>Observateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="389"/>
+        <location filename="../window.py" line="419"/>
         <source>Plots</source>
         <translation>Tracés</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../window.py" line="437"/>
         <source>Write a lesson</source>
         <translation>Écrire une leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="434"/>
+        <location filename="../window.py" line="472"/>
         <source>Choose a lesson above, or open a scene from the File menu.</source>
         <translation>Choisissez une leçon ci-dessus, ou ouvrez une scène depuis le menu Fichier.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="663"/>
+        <location filename="../window.py" line="759"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../window.py" line="665"/>
+        <location filename="../window.py" line="761"/>
         <source>&amp;Open scene (TOML or PNG)...</source>
         <translation>&amp;Ouvrir une scène (TOML ou PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="666"/>
+        <location filename="../window.py" line="762"/>
         <source>Open &amp;lesson...</source>
         <translation>Ouvrir une &amp;leçon...</translation>
     </message>
     <message>
-        <location filename="../window.py" line="667"/>
+        <location filename="../window.py" line="763"/>
         <source>&amp;Save scene...</source>
         <translation>&amp;Enregistrer la scène…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="668"/>
+        <location filename="../window.py" line="764"/>
         <source>&amp;Export view (PNG)...</source>
         <translation>E&amp;xporter la vue (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="669"/>
+        <location filename="../window.py" line="765"/>
         <source>Export effect &amp;panel (PNG)...</source>
         <translation>Exporter un &amp;panneau d&apos;effets (PNG)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="675"/>
+        <location filename="../window.py" line="771"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../window.py" line="678"/>
+        <location filename="../window.py" line="774"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../window.py" line="683"/>
+        <location filename="../window.py" line="779"/>
         <source>Play / pause proper time</source>
         <translation>Lecture / pause du temps propre</translation>
     </message>
     <message>
-        <location filename="../window.py" line="689"/>
+        <location filename="../window.py" line="785"/>
         <source>&amp;Panels</source>
         <translation>&amp;Panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="693"/>
+        <location filename="../window.py" line="789"/>
         <source>Hide / show all panels</source>
         <translation>Masquer / afficher tous les panneaux</translation>
     </message>
     <message>
-        <location filename="../window.py" line="699"/>
+        <location filename="../window.py" line="795"/>
         <source>Presenter&apos;s &amp;notes (the step&apos;s full text in a window)</source>
         <translation>&amp;Notes du présentateur (le texte complet de l&apos;étape dans une fenêtre)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="705"/>
+        <location filename="../window.py" line="801"/>
         <source>&amp;Write a lesson (record steps from the view)</source>
         <translation>É&amp;crire une leçon (enregistrer des étapes depuis la vue)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="711"/>
+        <location filename="../window.py" line="807"/>
         <source>&amp;Present (view full screen, caption)</source>
         <translation>P&amp;résenter (vue en plein écran, légende)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="724"/>
+        <location filename="../window.py" line="827"/>
         <source>E&amp;ffects</source>
         <translation>&amp;Effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="736"/>
+        <location filename="../window.py" line="839"/>
         <source>&amp;Help</source>
         <translation>A&amp;ide</translation>
     </message>
     <message>
-        <location filename="../window.py" line="738"/>
+        <location filename="../window.py" line="841"/>
         <source>Mouse and keys</source>
         <translation>Souris et touches</translation>
     </message>
     <message>
-        <location filename="../window.py" line="739"/>
-        <location filename="../window.py" line="740"/>
+        <location filename="../window.py" line="842"/>
+        <location filename="../window.py" line="848"/>
         <source>About relviz</source>
         <translation>À propos de relviz</translation>
     </message>
     <message>
-        <location filename="../window.py" line="744"/>
+        <location filename="../window.py" line="855"/>
         <source>relviz {version}: what an observer really sees near a Schwarzschild black hole, after A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</source>
         <translation>relviz {version}&#xa0;: ce que voit réellement un observateur près d&apos;un trou noir de Schwarzschild, d&apos;après A. Riazuelo, Seeing relativity I (arXiv:1511.06025).</translation>
     </message>
     <message>
-        <location filename="../window.py" line="759"/>
-        <location filename="../window.py" line="780"/>
+        <location filename="../window.py" line="870"/>
+        <location filename="../window.py" line="891"/>
         <source>{path}: cannot open: {error}</source>
         <translation>{path}&#xa0;: ouverture impossible&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="761"/>
+        <location filename="../window.py" line="872"/>
         <source>This scene comes from {file}. Choose a lesson above to start one.</source>
         <translation>Cette scène vient de {file}. Choisissez une leçon ci-dessus pour en commencer une.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="763"/>
-        <location filename="../window.py" line="782"/>
+        <location filename="../window.py" line="874"/>
+        <location filename="../window.py" line="893"/>
         <source>Opened {path}</source>
         <translation>Scène ouverte&#xa0;: {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="809"/>
+        <location filename="../window.py" line="920"/>
         <source>Saved the scene to {path}</source>
         <translation>Scène enregistrée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="815"/>
+        <location filename="../window.py" line="926"/>
         <source>Exported the view to {path}</source>
         <translation>Vue exportée dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="829"/>
+        <location filename="../window.py" line="940"/>
         <source>Exported the effect panel to {path}</source>
         <translation>Panneau d&apos;effets exporté dans {path}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="832"/>
+        <location filename="../window.py" line="943"/>
         <source>Open scene</source>
         <translation>Ouvrir une scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="833"/>
+        <location filename="../window.py" line="944"/>
         <source>Scenes (*.toml *.png);;All files (*)</source>
         <translation>Scènes (*.toml *.png);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="838"/>
+        <location filename="../window.py" line="949"/>
         <source>Open lesson</source>
         <translation>Ouvrir une leçon</translation>
     </message>
     <message>
-        <location filename="../window.py" line="838"/>
+        <location filename="../window.py" line="949"/>
         <source>Lessons (*.toml);;All files (*)</source>
         <translation>Leçons (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="843"/>
+        <location filename="../window.py" line="954"/>
         <source>Save scene</source>
         <translation>Enregistrer la scène</translation>
     </message>
     <message>
-        <location filename="../window.py" line="843"/>
+        <location filename="../window.py" line="954"/>
         <source>Scenes (*.toml)</source>
         <translation>Scènes (*.toml)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="848"/>
+        <location filename="../window.py" line="959"/>
         <source>Export view</source>
         <translation>Exporter la vue</translation>
     </message>
     <message>
-        <location filename="../window.py" line="848"/>
-        <location filename="../window.py" line="857"/>
+        <location filename="../window.py" line="959"/>
+        <location filename="../window.py" line="968"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="856"/>
+        <location filename="../window.py" line="967"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="866"/>
+        <location filename="../window.py" line="977"/>
         <source>Could not write {path}: {error}</source>
         <translation>Impossible d&apos;écrire {path}&#xa0;: {error}</translation>
     </message>
     <message>
-        <location filename="../window.py" line="894"/>
+        <location filename="../window.py" line="1006"/>
         <source>full quality</source>
         <translation>pleine qualité</translation>
     </message>
     <message>
-        <location filename="../window.py" line="894"/>
+        <location filename="../window.py" line="1006"/>
         <source>preview at {percent}% resolution</source>
         <translation>aperçu à {percent}&#xa0;% de la résolution</translation>
     </message>
     <message>
-        <location filename="../window.py" line="896"/>
+        <location filename="../window.py" line="1008"/>
         <source>{width}×{height}  {quality}  {milliseconds} ms</source>
         <translation>{width}×{height}  {quality}  {milliseconds}&#xa0;ms</translation>
     </message>
     <message>
-        <location filename="../window.py" line="898"/>
+        <location filename="../window.py" line="1010"/>
         <source>{line}  {rate} fps</source>
         <translation>{line}  {rate}&#xa0;im/s</translation>
     </message>
     <message>
+        <location filename="../window.py" line="84"/>
         <source>Divide the view: without / with the effect the step compares</source>
         <translation>Partager la vue&#xa0;: sans / avec l&apos;effet que l&apos;étape compare</translation>
     </message>
     <message>
+        <location filename="../window.py" line="91"/>
         <source>Heads-up line on / off: r, proper time τ and speed</source>
         <translation>Ligne d&apos;état affichée / masquée&#xa0;: r, temps propre τ et vitesse</translation>
     </message>
     <message>
+        <location filename="../window.py" line="93"/>
         <source>Next step (on a prediction: the answer first)</source>
         <translation>Étape suivante (sur une prédiction&#xa0;: d&apos;abord la réponse)</translation>
     </message>
     <message>
+        <location filename="../window.py" line="96"/>
         <source>First step</source>
         <translation>Première étape</translation>
     </message>
     <message>
+        <location filename="../window.py" line="97"/>
         <source>Last step</source>
         <translation>Dernière étape</translation>
     </message>
     <message>
+        <location filename="../window.py" line="98"/>
         <source>Go to step N: its number, then Enter</source>
         <translation>Aller à l&apos;étape N&#xa0;: son numéro, puis Entrée</translation>
     </message>
@@ -1714,27 +1721,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>ObserverReadout</name>
     <message>
-        <location filename="../readout.py" line="97"/>
+        <location filename="../readout.py" line="105"/>
         <source>{speed} c relative to the sky&apos;s rest frame</source>
         <translation>{speed} c par rapport au référentiel du ciel</translation>
     </message>
     <message>
-        <location filename="../readout.py" line="103"/>
+        <location filename="../readout.py" line="111"/>
         <source>{speed} c relative to the free-falling observer</source>
         <translation>{speed} c par rapport à l&apos;observateur en chute libre</translation>
     </message>
     <message>
-        <location filename="../readout.py" line="104"/>
+        <location filename="../readout.py" line="112"/>
         <source>{speed} c relative to the static observer</source>
         <translation>{speed} c par rapport à l&apos;observateur statique</translation>
     </message>
     <message>
-        <location filename="../readout.py" line="106"/>
+        <location filename="../readout.py" line="114"/>
         <source>{region} (inside the horizon)</source>
         <translation>{region} (à l&apos;intérieur de l&apos;horizon)</translation>
     </message>
     <message>
-        <location filename="../readout.py" line="107"/>
+        <location filename="../readout.py" line="115"/>
         <source>{region} (outside the horizon)</source>
         <translation>{region} (à l&apos;extérieur de l&apos;horizon)</translation>
     </message>
@@ -1755,27 +1762,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Overlay</name>
     <message>
-        <location filename="../overlay.py" line="66"/>
+        <location filename="../overlay.py" line="68"/>
         <source>{name}, {angle} from the hole</source>
         <translation>{name}, à {angle} du trou</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="80"/>
+        <location filename="../overlay.py" line="82"/>
         <source>also on: {effects}</source>
         <translation>activés aussi&#xa0;: {effects}</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="81"/>
+        <location filename="../overlay.py" line="83"/>
         <source>no other effect on</source>
         <translation>aucun autre effet activé</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="82"/>
+        <location filename="../overlay.py" line="84"/>
         <source>without {effect}</source>
         <translation>sans {effect}</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="83"/>
+        <location filename="../overlay.py" line="85"/>
         <source>with {effect}</source>
         <translation>avec {effect}</translation>
     </message>
@@ -1783,27 +1790,27 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PanelExportDialog</name>
     <message>
-        <location filename="../window.py" line="168"/>
+        <location filename="../window.py" line="178"/>
         <source>Export effect panel</source>
         <translation>Exporter un panneau d&apos;effets</translation>
     </message>
     <message>
-        <location filename="../window.py" line="175"/>
+        <location filename="../window.py" line="185"/>
         <source>The view with the effects added one at a time, in teaching order.</source>
         <translation>La vue avec les effets ajoutés un à un, dans l&apos;ordre de l&apos;enseignement.</translation>
     </message>
     <message>
-        <location filename="../window.py" line="178"/>
+        <location filename="../window.py" line="188"/>
         <source>width of each view (px)</source>
         <translation>largeur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="179"/>
+        <location filename="../window.py" line="189"/>
         <source>height of each view (px)</source>
         <translation>hauteur de chaque vue (px)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="180"/>
+        <location filename="../window.py" line="190"/>
         <source>columns</source>
         <translation>colonnes</translation>
     </message>
@@ -1837,12 +1844,12 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>PresenterNotes</name>
     <message>
-        <location filename="../window.py" line="228"/>
+        <location filename="../window.py" line="238"/>
         <source>Presenter&apos;s notes</source>
         <translation>Notes du présentateur</translation>
     </message>
     <message>
-        <location filename="../window.py" line="247"/>
+        <location filename="../window.py" line="257"/>
         <source>Teacher: {note}</source>
         <translation>Pour l&apos;enseignant&#xa0;: {note}</translation>
     </message>
@@ -1850,75 +1857,82 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>QuestionBox</name>
     <message>
-        <location filename="../lesson_panel.py" line="174"/>
+        <location filename="../lesson_panel.py" line="213"/>
         <source>Question {number}. {prompt}</source>
         <translation>Question {number}. {prompt}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="182"/>
+        <location filename="../lesson_panel.py" line="221"/>
         <source>a number in {unit}</source>
         <translation>un nombre en {unit}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="183"/>
+        <location filename="../lesson_panel.py" line="222"/>
         <source>a number</source>
         <translation>un nombre</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="184"/>
+        <location filename="../lesson_panel.py" line="223"/>
         <source>Answer to question {number}</source>
         <translation>Réponse à la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="194"/>
+        <location filename="../lesson_panel.py" line="233"/>
         <source>Question {number}, answer {letter}: {choice}</source>
         <translation>Question {number}, réponse {letter}&#xa0;: {choice}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="201"/>
+        <location filename="../lesson_panel.py" line="240"/>
         <source>Check</source>
         <translation>Vérifier</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="202"/>
+        <location filename="../lesson_panel.py" line="241"/>
         <source>Check the answer to question {number}</source>
         <translation>Vérifier la réponse à la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="208"/>
+        <location filename="../lesson_panel.py" line="247"/>
         <source>Outcome of question {number}</source>
         <translation>Résultat de la question {number}</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="212"/>
+        <location filename="../lesson_panel.py" line="257"/>
         <source>Answered before: {answer}.</source>
         <translation>Déjà répondu&#xa0;: {answer}.</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="155"/>
         <source>Hint: {value} is more than twice the answer. Look again at the step&apos;s text.</source>
         <translation>Indice&#xa0;: {value} dépasse le double de la réponse. Relisez le texte de l&apos;étape.</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="157"/>
         <source>Hint: {value} is less than half the answer. Look again at the step&apos;s text.</source>
         <translation>Indice&#xa0;: {value} est moins de la moitié de la réponse. Relisez le texte de l&apos;étape.</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="159"/>
         <source>Hint: {value} is within a factor of two of the answer. Check the arithmetic and the unit.</source>
         <translation>Indice&#xa0;: {value} est à moins d&apos;un facteur deux de la réponse. Vérifiez le calcul et l&apos;unité.</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="251"/>
         <source>Show the answer</source>
         <translation>Voir la réponse</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="252"/>
         <source>Show the answer to question {number}</source>
         <translation>Voir la réponse à la question {number}</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="279"/>
         <source>The answer: {answer}. {explanation}</source>
         <translation>La réponse&#xa0;: {answer}. {explanation}</translation>
     </message>
     <message>
+        <location filename="../lesson_panel.py" line="153"/>
         <source>Hint: {value} has the wrong sign.</source>
         <translation>Indice&#xa0;: {value} n&apos;a pas le bon signe.</translation>
     </message>
@@ -2062,66 +2076,82 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>SchoolReadout</name>
     <message>
+        <location filename="../../teaching/school.py" line="20"/>
         <source>this light came the short way, on this side of the hole</source>
         <translation>cette lumière est venue par le chemin court, de ce côté du trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="21"/>
         <source>this light went round the far side of the hole: a second picture of the sky</source>
         <translation>cette lumière a contourné le trou par l&apos;autre côté&#xa0;: une deuxième image du ciel</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="22"/>
         <source>this light went once around the hole</source>
         <translation>cette lumière a fait une fois le tour du trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="24"/>
         <source>this light went {turns} times around the hole</source>
         <translation>cette lumière a fait {turns} fois le tour du trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="25"/>
         <source>no black hole here: this light came straight to you</source>
         <translation>pas de trou noir ici&#xa0;: cette lumière vous arrive en ligne droite</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="27"/>
         <source>this light comes from another universe, beyond the hole</source>
         <translation>cette lumière vient d&apos;un autre univers, au-delà du trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="28"/>
         <source>this light comes from the white hole</source>
         <translation>cette lumière vient du trou blanc</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="30"/>
         <source>no light reaches you from here: this is the black disc</source>
         <translation>aucune lumière ne vous vient d&apos;ici&#xa0;: c&apos;est le disque noir</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="31"/>
         <source>this light keeps its colour</source>
         <translation>cette lumière garde sa couleur</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="32"/>
         <source>this light is bluer: you move toward it</source>
         <translation>cette lumière est plus bleue&#xa0;: vous allez vers elle</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="33"/>
         <source>this light is bluer: it gained energy falling toward the hole</source>
         <translation>cette lumière est plus bleue&#xa0;: elle a gagné de l&apos;énergie en tombant vers le trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="34"/>
         <source>this light is redder: you move away from it</source>
         <translation>cette lumière est plus rouge&#xa0;: vous vous éloignez d&apos;elle</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="35"/>
         <source>this light is redder: it lost energy climbing away from the hole</source>
         <translation>cette lumière est plus rouge&#xa0;: elle a perdu de l&apos;énergie en s&apos;éloignant du trou</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="36"/>
         <source>the hole makes it brighter, as a magnifying glass does</source>
         <translation>le trou la rend plus brillante, comme une loupe</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="37"/>
         <source>the hole spreads it out: it is fainter</source>
         <translation>le trou l&apos;étale&#xa0;: elle est plus pâle</translation>
     </message>
     <message>
+        <location filename="../../teaching/school.py" line="38"/>
         <source>{angle}° from the hole</source>
         <translation>à {angle}° du trou</translation>
     </message>
@@ -2129,37 +2159,37 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>SkyName</name>
     <message>
-        <location filename="../overlay.py" line="33"/>
+        <location filename="../overlay.py" line="35"/>
         <source>LMC</source>
         <translation>GNM</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="33"/>
+        <location filename="../overlay.py" line="35"/>
         <source>SMC</source>
         <translation>PNM</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="34"/>
+        <location filename="../overlay.py" line="36"/>
         <source>Galactic centre</source>
         <translation>centre galactique</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="34"/>
+        <location filename="../overlay.py" line="36"/>
         <source>north pole</source>
         <translation>pôle nord</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="35"/>
+        <location filename="../overlay.py" line="37"/>
         <source>south pole</source>
         <translation>pôle sud</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="35"/>
+        <location filename="../overlay.py" line="37"/>
         <source>silhouette</source>
         <translation>silhouette</translation>
     </message>
     <message>
-        <location filename="../overlay.py" line="36"/>
+        <location filename="../overlay.py" line="38"/>
         <source>Einstein ring</source>
         <translation>anneau d&apos;Einstein</translation>
     </message>
@@ -2167,17 +2197,17 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>TaskBox</name>
     <message>
-        <location filename="../lesson_panel.py" line="230"/>
+        <location filename="../lesson_panel.py" line="288"/>
         <source>Find it {number}. {prompt} (click on the view)</source>
         <translation>À trouver {number}. {prompt} (cliquez sur la vue)</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="234"/>
+        <location filename="../lesson_panel.py" line="292"/>
         <source>Found before.</source>
         <translation>Déjà trouvé.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="235"/>
+        <location filename="../lesson_panel.py" line="293"/>
         <source>Outcome of find-it task {number}</source>
         <translation>Résultat de la recherche {number}</translation>
     </message>
@@ -2286,57 +2316,57 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Verdict</name>
     <message>
-        <location filename="../lesson_panel.py" line="122"/>
+        <location filename="../lesson_panel.py" line="132"/>
         <source>Choose one of the answers.</source>
         <translation>Choisissez l&apos;une des réponses.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="122"/>
+        <location filename="../lesson_panel.py" line="132"/>
         <source>Right.</source>
         <translation>Exact.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="123"/>
+        <location filename="../lesson_panel.py" line="133"/>
         <source>Not quite.</source>
         <translation>Pas tout à fait.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="123"/>
+        <location filename="../lesson_panel.py" line="133"/>
         <source>Give a number.</source>
         <translation>Donnez un nombre.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="124"/>
+        <location filename="../lesson_panel.py" line="134"/>
         <source>Give a number in {unit}.</source>
         <translation>Donnez un nombre en {unit}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="124"/>
+        <location filename="../lesson_panel.py" line="134"/>
         <source>Right: {answer}.</source>
         <translation>Exact&#xa0;: {answer}.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="125"/>
+        <location filename="../lesson_panel.py" line="135"/>
         <source>Not quite: {value} is too high. Try again.</source>
         <translation>Pas tout à fait&#xa0;: {value} est trop grand. Réessayez.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="126"/>
+        <location filename="../lesson_panel.py" line="136"/>
         <source>Not quite: {value} is too low. Try again.</source>
         <translation>Pas tout à fait&#xa0;: {value} est trop petit. Réessayez.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="127"/>
+        <location filename="../lesson_panel.py" line="137"/>
         <source>It is not in the view just now: restart the step.</source>
         <translation>Ce n&apos;est pas dans la vue en ce moment&#xa0;: reprenez l&apos;étape.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="128"/>
+        <location filename="../lesson_panel.py" line="138"/>
         <source>Found it.</source>
         <translation>Trouvé.</translation>
     </message>
     <message>
-        <location filename="../lesson_panel.py" line="128"/>
+        <location filename="../lesson_panel.py" line="138"/>
         <source>Not there.</source>
         <translation>Pas là.</translation>
     </message>
@@ -2344,79 +2374,87 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
 <context>
     <name>Viewport</name>
     <message>
-        <location filename="../viewport.py" line="52"/>
+        <location filename="../viewport.py" line="64"/>
         <source>Look at the hole</source>
         <translation>Regarder le trou</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="53"/>
+        <location filename="../viewport.py" line="65"/>
         <source>Look forward</source>
         <translation>Regarder vers l&apos;avant</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="54"/>
+        <location filename="../viewport.py" line="66"/>
         <source>Look backward</source>
         <translation>Regarder vers l&apos;arrière</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="55"/>
+        <location filename="../viewport.py" line="67"/>
         <source>Look away from the hole</source>
         <translation>Regarder à l&apos;opposé du trou</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="75"/>
+        <location filename="../viewport.py" line="91"/>
         <source>Every effect is off.</source>
         <translation>Tous les effets sont désactivés.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="77"/>
+        <location filename="../viewport.py" line="93"/>
         <source>Every effect is on.</source>
         <translation>Tous les effets sont activés.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="78"/>
+        <location filename="../viewport.py" line="94"/>
         <source>Effects on: {on}; off: {off}.</source>
         <translation>Effets activés&#xa0;: {on}&#xa0;; désactivés&#xa0;: {off}.</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="230"/>
+        <location filename="../viewport.py" line="303"/>
         <source>View of the sky</source>
         <translation>Vue du ciel</translation>
     </message>
     <message>
-        <location filename="../viewport.py" line="57"/>
+        <location filename="../viewport.py" line="73"/>
         <source>Look sideways (again: the other side)</source>
         <translation>Regarder de côté (encore&#xa0;: l&apos;autre côté)</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="107"/>
         <source>The black silhouette of the hole is {angle}° across.</source>
         <translation>La silhouette noire du trou mesure {angle}&#xa0;° de diamètre apparent.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="110"/>
         <source>The Einstein ring is {angle}° from the hole.</source>
         <translation>L&apos;anneau d&apos;Einstein est à {angle}&#xa0;° du trou.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="115"/>
         <source>In view: {names}.</source>
         <translation>Dans le champ&#xa0;: {names}.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="147"/>
         <source>All the light is bluer than at its source: 1 + z from {low} to {high}.</source>
         <translation>Toute la lumière est plus bleue qu&apos;à sa source&#xa0;: 1 + z de {low} à {high}.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="150"/>
         <source>All the light is redder than at its source: 1 + z from {low} to {high}.</source>
         <translation>Toute la lumière est plus rouge qu&apos;à sa source&#xa0;: 1 + z de {low} à {high}.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="152"/>
         <source>The light is bluer where 1 + z is below 1 (down to {low}) and redder where it is above (up to {high}).</source>
         <translation>La lumière est plus bleue là où 1 + z est inférieur à 1 (jusqu&apos;à {low}) et plus rouge là où il est supérieur (jusqu&apos;à {high}).</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="142"/>
         <source>All the light is bluer than at its source: 1 + z = {value}.</source>
         <translation>Toute la lumière est plus bleue qu&apos;à sa source&#xa0;: 1 + z = {value}.</translation>
     </message>
     <message>
+        <location filename="../viewport.py" line="144"/>
         <source>All the light is redder than at its source: 1 + z = {value}.</source>
         <translation>Toute la lumière est plus rouge qu&apos;à sa source&#xa0;: 1 + z = {value}.</translation>
     </message>
@@ -2464,52 +2502,52 @@ Touches&#xa0;: H vers le trou, F devant, B derrière, A à l&apos;opposé du tro
         <translation>Marquez-le sur l&apos;image ci-dessus (dans la fenêtre, cliquez dessus&#xa0;: relviz juge le clic).</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="94"/>
+        <location filename="../../teaching/worksheet.py" line="95"/>
         <source>Hint</source>
         <translation>Indice</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="95"/>
+        <location filename="../../teaching/worksheet.py" line="96"/>
         <source>before the step&apos;s switches: predict first</source>
         <translation>avant les changements de l&apos;étape&#xa0;: prédisez d&apos;abord</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="96"/>
+        <location filename="../../teaching/worksheet.py" line="97"/>
         <source>Now look: the step&apos;s view, once you have answered</source>
         <translation>Une fois que vous avez répondu, regardez&#xa0;: la vue de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="97"/>
+        <location filename="../../teaching/worksheet.py" line="98"/>
         <source>the step&apos;s view</source>
         <translation>la vue de l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="98"/>
+        <location filename="../../teaching/worksheet.py" line="99"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="99"/>
+        <location filename="../../teaching/worksheet.py" line="100"/>
         <source>Teacher note</source>
         <translation>Note pour l&apos;enseignant</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="100"/>
+        <location filename="../../teaching/worksheet.py" line="101"/>
         <source>teacher&apos;s copy, with answers</source>
         <translation>exemplaire de l&apos;enseignant, avec les réponses</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="101"/>
+        <location filename="../../teaching/worksheet.py" line="102"/>
         <source>worksheet</source>
         <translation>fiche d&apos;exercices</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="102"/>
+        <location filename="../../teaching/worksheet.py" line="103"/>
         <source>Name</source>
         <translation>Nom</translation>
     </message>
     <message>
-        <location filename="../../teaching/worksheet.py" line="103"/>
+        <location filename="../../teaching/worksheet.py" line="104"/>
         <source>Date</source>
         <translation>Date</translation>
     </message>
