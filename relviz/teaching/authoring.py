@@ -23,7 +23,7 @@ from typing import Any
 import tomli_w
 
 from relviz.scene import Scene, flatten_changes
-from relviz.teaching.lessons import Animation, Lesson, LessonError, Step
+from relviz.teaching.lessons import LEVELS, Animation, Lesson, LessonError, Step
 from relviz.teaching.questions import DEFAULT_TOLERANCE_PX, Question, Task, read_questions, read_tasks
 
 LESSON_HEADER = "# relviz lesson (format: docs/lessons.md)\n"
@@ -55,6 +55,7 @@ class DraftStep:
     caption: str = ""
     teacher: str = ""
     labels: tuple[str, ...] = ()
+    divided: str = ""  # what the step's divided view (D) compares: one of EFFECT_ORDER, or none
     questions: tuple[Table, ...] = ()
     tasks: tuple[Table, ...] = ()
     animation: Table | None = None  # {key, from, to, seconds}
@@ -66,12 +67,15 @@ class Draft:
 
     title: str = ""
     summary: str = ""
+    level: str = LEVELS[0]  # whom the lesson speaks to (lessons.LEVELS)
     steps: tuple[DraftStep, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         """The lesson file's tables (docs/lessons.md): ``[scene]`` from step 1, then each step's words,
         labels, ``set`` (what changed since the step before), ``animate``, questions and tasks."""
         data: dict[str, Any] = {"title": self.title, "summary": self.summary}
+        if self.level != LEVELS[0]:
+            data["level"] = self.level
         previous = _flat(Scene())
         for number, step in enumerate(self.steps, start=1):
             flat = _flat(step.scene)
@@ -84,6 +88,8 @@ class Draft:
                 table["caption"] = step.caption
             if step.labels:
                 table["labels"] = list(step.labels)
+            if step.divided:
+                table["divided"] = step.divided
             table["text"] = step.text
             if step.teacher:
                 table["teacher"] = step.teacher
@@ -129,7 +135,7 @@ class Draft:
     def from_lesson(cls, lesson: Lesson) -> Draft:
         """A draft of an existing lesson, to edit it: every step with its scene, words (their
         {placeholders} as written), questions and tasks."""
-        return cls(title=lesson.title, summary=lesson.summary,
+        return cls(title=lesson.title, summary=lesson.summary, level=lesson.level,
                    steps=tuple(_draft_step(step) for step in lesson.steps))
 
 
@@ -186,7 +192,7 @@ def _draft_step(step: Step) -> DraftStep:
     """A read step as written: its {placeholders} kept (its template), its scene and animation."""
     written = step.template or step
     return DraftStep(scene=step.scene, title=written.title, text=written.text, caption=written.caption,
-                     teacher=written.teacher, labels=step.labels,
+                     teacher=written.teacher, labels=step.labels, divided=step.divided,
                      questions=tuple(question_table(question) for question in written.questions),
                      tasks=tuple(task_table(task) for task in written.tasks),
                      animation=None if step.animation is None else animation_table(step.animation))

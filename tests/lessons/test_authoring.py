@@ -29,8 +29,8 @@ def same_steps(one, other) -> None:
     for number, (a, b) in enumerate(zip(one.steps, other.steps), start=1):
         where = f"step {number}"
         assert a.scene == b.scene, where
-        assert (a.title, a.text, a.caption, a.teacher, a.labels) == (b.title, b.text, b.caption, b.teacher,
-                                                                       b.labels), where
+        assert (a.title, a.text, a.caption, a.teacher, a.labels, a.divided) == (
+            b.title, b.text, b.caption, b.teacher, b.labels, b.divided), where
         assert (a.questions, a.tasks, a.animation) == (b.questions, b.tasks, b.animation), where
         assert a.asking.before == b.asking.before, where
 
@@ -42,6 +42,7 @@ def test_every_shipped_lesson_comes_back_from_its_draft(name, tmp_path):
     saved = Draft.from_lesson(lesson).save(tmp_path / f"{name}.toml")
     same_steps(saved, lesson)
     same_steps(load_lesson(str(tmp_path / f"{name}.toml")), lesson)
+    assert saved.level == lesson.level
     assert Draft.from_lesson(saved) == Draft.from_lesson(lesson)  # the words as written, placeholders kept
 
 
