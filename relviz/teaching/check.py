@@ -110,7 +110,11 @@ def _count(number: int, noun: str) -> str:
 
 def check_lesson(path: str | Path, render: Renderer | None = None, fps: float = CHECK_FPS) -> Report:
     """Check the lesson file at ``path`` (module docstring); ``render`` turns scenes into pictures
-    (a RuntimeError from it, e.g. no OpenGL, is said in the report and not an error)."""
+    (a RuntimeError from it, e.g. no OpenGL, is said in the report and not an error). A translation
+    table (<folder>/<language>/<file> beside <folder>/<file>) is checked with the lesson it translates."""
+    translated_lesson = lesson_of_translation(Path(path))
+    if translated_lesson is not None:
+        return check_lesson(translated_lesson, render, fps)
     report = Report(str(path))
     try:
         lesson = Lesson.load(Path(path))
@@ -138,6 +142,15 @@ def check_lesson(path: str | Path, render: Renderer | None = None, fps: float = 
     if render is not None:
         _render(lesson, render, report, located)
     return report
+
+
+def lesson_of_translation(path: Path) -> Path | None:
+    """The lesson file that ``path`` translates, where ``path`` is a translation table: a file in a
+    language's folder (lessons.languages) beside a lesson of the same name; else None."""
+    lesson = path.parent.parent / path.name
+    if path.parent.name in languages(path.parent.parent)[1:] and lesson.is_file():
+        return lesson
+    return None
 
 
 class _Locator:

@@ -105,6 +105,17 @@ def test_every_shipped_lesson_passes_the_check():
         assert all(finding.line is not None and finding.line >= 1 for finding in report.findings)
 
 
+def test_a_translation_table_is_checked_with_the_lesson_it_translates(tmp_path):
+    """lessons/fr/X.toml holds only words (no scene, answers written as in English): checked alone it is
+    no lesson; `relviz lessons check lessons/fr/X.toml` checks X.toml and its translations instead."""
+    shipped = resource_dir("lessons")
+    report = check_lesson(shipped / "fr" / "04_amplification.toml")
+    assert report.errors == [] and report.lesson.path == shipped / "04_amplification.toml"
+    (tmp_path / "fr").mkdir()
+    (tmp_path / "fr" / "alone.toml").write_text('title = "Seul"\n', encoding="utf-8")  # no lesson beside it
+    assert check_lesson(tmp_path / "fr" / "alone.toml").errors
+
+
 def test_relviz_lessons_check_renders_a_shipped_lesson_and_exits_0():
     path = resource_dir("lessons") / "00_welcome.toml"
     done = run_relviz("lessons", "check", str(path), "--size", "32x24")
