@@ -170,10 +170,15 @@ analysis.datas.append(("relviz/THIRD_PARTY_NOTICES.md", str(notices_file), "DATA
 pyz = PYZ(analysis.pure)  # noqa: F821
 
 
+# The icon (packaging/make_icon.py draws it): the executables' on Windows, the bundle's on macOS; on
+# Linux the app's folder holds relviz.png and relviz.desktop (copied below) for a menu entry.
+ICON = {"win32": ROOT / "packaging" / "relviz.ico", "darwin": ROOT / "packaging" / "relviz.icns"}.get(sys.platform)
+
+
 def launcher(name: str, console: bool):
     return EXE(  # noqa: F821
         pyz, analysis.scripts, [], exclude_binaries=True, name=name, console=console,
-        upx=False, argv_emulation=False,
+        upx=False, argv_emulation=False, icon=str(ICON) if ICON else None,
     )
 
 
@@ -181,5 +186,8 @@ app = launcher("relviz-app", console=False)  # first: the executable of the macO
 command = launcher("relviz", console=True)
 folder = COLLECT(app, command, analysis.binaries, analysis.datas, name="relviz", upx=False)  # noqa: F821
 if sys.platform == "darwin":
-    BUNDLE(folder, name="relviz.app",  # noqa: F821
+    BUNDLE(folder, name="relviz.app", icon=str(ICON),  # noqa: F821
            info_plist={"NSHighResolutionCapable": True, "CFBundleShortVersionString": __version__})
+elif sys.platform.startswith("linux"):  # beside the launchers: docs/install.md says where they go
+    for name in ("relviz.png", "relviz.desktop"):
+        shutil.copy2(ROOT / "packaging" / name, Path(DISTPATH) / "relviz" / name)  # noqa: F821 (DISTPATH)

@@ -69,8 +69,11 @@ def test_the_app_holds_relviz_resources_its_ffmpeg_and_the_licence(app):
     assert ffmpeg.suffix == ".xz"  # unpacked at the first movie (relviz.movie.ffmpeg_executable)
     assert (internal / "LICENSE").read_bytes() == (ROOT / "LICENSE").read_bytes()
     gui = ROOT / "relviz" / "gui"
-    for shipped in [*gui.glob("icons/*.svg"), *gui.glob("translations/*.ts")]:
+    for shipped in [*gui.glob("icons/*.svg"), *gui.glob("icons/*.png"), *gui.glob("translations/*.ts")]:
         assert (internal / shipped.relative_to(ROOT)).read_bytes() == shipped.read_bytes(), shipped.name
+    if sys.platform.startswith("linux"):  # the menu entry and its icon, beside the launchers (relviz.spec)
+        for name in ("relviz.png", "relviz.desktop"):
+            assert (app / name).read_bytes() == (ROOT / "packaging" / name).read_bytes(), name
     for ts in gui.glob("translations/relviz_*.ts"):  # the app has no lrelease: its .qm is built with it
         assert (internal / ts.relative_to(ROOT).with_suffix(".qm")).stat().st_size > 0, ts.name
 

@@ -13,6 +13,7 @@ from PySide6.QtCore import QPoint, QRect, QSize, QTimer
 from PySide6.QtGui import (
     QColor,
     QFont,
+    QIcon,
     QOffscreenSurface,
     QOpenGLContext,
     QPainter,
@@ -30,6 +31,7 @@ from relviz.outputs import atomic_file, printable_line, to_stdout
 FIRST_FRAME_TIMEOUT_MS = 180_000
 GL_START_TIMEOUT_MS = 20_000  # the view's OpenGL must have started by then (it takes < 1 s here)
 MEASURE_VIEW_SIZE = (800, 600)
+APP_ICON = Path(__file__).resolve().parent / "icons" / "relviz.png"  # drawn by packaging/make_icon.py
 
 STYLE_SHEET = """
 QWidget { font-size: 11pt; }
@@ -94,7 +96,7 @@ def opengl_problem() -> str:
 
 
 def style_application(app: QApplication) -> None:
-    """The dark Fusion look with large, high-contrast text (projector-friendly)."""
+    """The dark Fusion look with large, high-contrast text (projector-friendly), and relviz's icon."""
     app.setStyle("Fusion")
     palette = QPalette()
     for role, colour in ((QPalette.ColorRole.Window, "#23262d"), (QPalette.ColorRole.WindowText, "#e8eaf0"),
@@ -109,6 +111,8 @@ def style_application(app: QApplication) -> None:
     app.setPalette(palette)
     app.setFont(QFont("DejaVu Sans", 11))
     app.setStyleSheet(STYLE_SHEET)
+    app.setWindowIcon(QIcon(str(APP_ICON)))  # every window's, the task bar's and the dock's
+    app.setDesktopFileName("relviz")  # a Wayland desktop matches the window to relviz.desktop by it
 
 
 def name_settings(app: QApplication) -> None:
