@@ -20,6 +20,7 @@ import moderngl
 import numpy as np
 
 from relviz.colour import load_blackbody_table
+from relviz.outputs import held_interrupt
 from relviz.physics.camera import _plane_scale
 from relviz.physics.optics import AMPLIFICATION_CAP, EFFECTS, trace
 from relviz.physics.rays import OTHER_SKY, SKY
@@ -167,10 +168,15 @@ class SceneRenderer:
             self._programs.move_to_end(key)
             return self._programs[key]
         stage = lambda which: shader_source(name, which, defines, self.profile)  # noqa: E731
-        if varyings:
-            program = self.ctx.program(vertex_shader=stage("VERTEX"), varyings=list(varyings))
-        else:
-            program = self.ctx.program(vertex_shader=stage("VERTEX"), fragment_shader=stage("FRAGMENT"))
+        sources = {"vertex_shader": stage("VERTEX")}
+        sources.update({"varyings": list(varyings)} if varyings else {"fragment_shader": stage("FRAGMENT")})
+        # moderngl's C program() calls its Python helpers (make_uniform, make_attribute, …) and stores
+        # their results unchecked: a Ctrl-C, SIGTERM or SIGHUP that arrived during the compile would
+        # raise KeyboardInterrupt or relviz.cli.Ended inside such a helper, and moderngl would store
+        # the NULL it got back and crash (SIGSEGV). Held here, the signal is delivered once the program
+        # is made (relviz.outputs.held_interrupt), and ends relviz as it does anywhere else.
+        with held_interrupt():
+            program = self.ctx.program(**sources)
         self._programs[key] = program
         while len(self._programs) > PROGRAM_CACHE_SIZE:
             _, evicted = self._programs.popitem(last=False)
