@@ -69,6 +69,13 @@ def fake_ffmpeg(folder, script: str):
     return fake
 
 
+def wait_until_running(pid_file) -> None:
+    """Wait (up to a minute) until the fake ffmpeg has started and written its process id."""
+    deadline = time.monotonic() + 60
+    while not (pid_file.exists() and pid_file.read_text().strip()) and time.monotonic() < deadline:
+        time.sleep(0.01)
+
+
 def gone(pid_file) -> bool:
     pid = int(pid_file.read_text())
     try:
@@ -131,9 +138,7 @@ def test_ffmpeg_is_stopped_when_its_feeder_thread_cannot_start(tmp_path, monkeyp
     pid_file = tmp_path / "ffmpeg.pid"
 
     def cannot_start(thread):
-        deadline = time.monotonic() + 60
-        while not (pid_file.exists() and pid_file.read_text().strip()) and time.monotonic() < deadline:
-            time.sleep(0.01)  # ffmpeg runs
+        wait_until_running(pid_file)
         raise RuntimeError("can't start new thread")
 
     monkeypatch.setattr(threading.Thread, "start", cannot_start)
@@ -151,6 +156,7 @@ def test_release_ends_a_feeder_that_buffered_the_queued_frames(tmp_path, monkeyp
 
     monkeypatch.setenv("IMAGEIO_FFMPEG_EXE", str(fake_ffmpeg(tmp_path, "exec sleep 600")))
     writer = relviz.movie.MovieWriter(tmp_path / "out.mp4", (16, 12), 8.0)
+    wait_until_running(tmp_path / "ffmpeg.pid")  # else release() may kill it before it writes its id
     stdin, writing, may_write = writer._process.stdin, threading.Event(), threading.Event()
 
     class HeldStdin:  # the feeder is held in its first write until release() waits for it
