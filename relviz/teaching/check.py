@@ -52,8 +52,6 @@ HAND_WRITTEN = re.compile(  # a number beside a physical quantity: an angle, a l
     rf"|(?P<radius>\br\s?[=≈]\s?){_NUMBER.replace('number', 'radius_number')}(?![\d.,]|\s?M\b)")
 _PLACEHOLDER_SPAN = re.compile(r"\{\{|\}\}|\{[^{}]*\}")
 ANGLE_UNITS = {"°": 1.0, "′": 1.0 / 60.0, "″": 1.0 / 3600.0}  # each in degrees
-STUDENT_KEYS = ("title", "caption", "text")
-ASKED_KEYS = {"question": ("prompt", "choices", "explain"), "task": ("prompt", "hint", "explain")}
 
 
 @dataclass(frozen=True)
@@ -315,19 +313,6 @@ def giving(number: HandWritten, values: dict[str, tuple[float, str]]) -> list[st
             if unit == number.unit and abs(value - number.value) <= number.half_digit * (1.0 + 1e-9)]
 
 
-def _student_texts(step: Step) -> Iterator[tuple[str, str]]:
-    """(field, text) of what the student reads in a step, as written (placeholders unresolved)."""
-    written = getattr(step, "template", None) or step
-    for key in STUDENT_KEYS:
-        yield key, getattr(written, key)
-    for kind, items in (("question", written.questions), ("task", written.tasks)):
-        for index, item in enumerate(items, start=1):
-            for key in ASKED_KEYS[kind]:
-                texts = getattr(item, key)
-                for text in (texts,) if isinstance(texts, str) else texts:
-                    yield f"{kind} {index}.{key}", text
-
-
 def _hand_written_numbers(lesson: Lesson, located: _Locator,
                           values: dict[int, dict[str, tuple[float, str]]]) -> list[Finding]:
     """A warning for each number written by hand beside a physical quantity in a student's text that
@@ -337,7 +322,7 @@ def _hand_written_numbers(lesson: Lesson, located: _Locator,
     step's placeholder values (the translations' steps have the English scenes)."""
     findings = []
     for number, step in enumerate(lesson.steps, start=1):
-        for where, text in _student_texts(step):
+        for where, text in (step.template or step).student_texts():  # as written
             for found in hand_written(text):
                 if number not in values:
                     values[number] = _step_values(step)

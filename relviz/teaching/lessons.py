@@ -42,6 +42,8 @@ TRAJECTORY_ENDS = ("start", "end")
 LESSON_KEYS = ("title", "summary", "level", "scene", "step")
 LEVELS = ("university", "school")
 """Whom a lesson speaks to (its ``level``, the first by default): the chooser groups the lessons by it."""
+STUDENT_KEYS = ("title", "caption", "text")  # a step's own words a student reads
+ASKED_KEYS = {"question": ("prompt", "choices", "explain"), "task": ("prompt", "hint", "explain")}
 STEP_KEYS = ("title", "caption", "labels", "divided", "text", "set", "animate")
 CAPTION_MAX_CHARACTERS = 140  # one or two lines of the presenting caption at 1024×768
 
@@ -151,6 +153,19 @@ class Step:
     @property
     def teacher(self) -> str:
         return self.asking.teacher
+
+    def student_texts(self) -> Iterator[tuple[str, str]]:
+        """(field, text) of what the student reads in this step as it stands (its title, caption and
+        narration, its questions' prompts, choices and explanations, its tasks' prompts, hints and
+        explanations); ``step.template.student_texts()`` gives them as written."""
+        for key in STUDENT_KEYS:
+            yield key, getattr(self, key)
+        for kind, items in (("question", self.questions), ("task", self.tasks)):
+            for index, item in enumerate(items, start=1):
+                for key in ASKED_KEYS[kind]:
+                    texts = getattr(item, key)
+                    for text in (texts,) if isinstance(texts, str) else texts:
+                        yield f"{kind} {index}.{key}", text
 
     def predicting(self) -> bool:
         """Whether the step first shows the scene before its ``set`` (a question asks to predict it)."""

@@ -24,25 +24,11 @@ FORMULA = re.compile(
 PLACEHOLDER = re.compile(r"\{[^{}]*\}")
 
 
-def student_texts(step):
-    """(where, text) of what a student reads in a step: its title, caption, narration, questions and tasks."""
-    yield "title", step.title
-    yield "caption", step.caption
-    yield "text", step.text
-    for number, question in enumerate(step.questions, start=1):
-        for part, text in [("prompt", question.prompt), *(("choice", c) for c in question.choices),
-                           *(("explain", e) for e in question.explain)]:
-            yield f"question {number} {part}", text
-    for number, task in enumerate(step.tasks, start=1):
-        for part, text in (("prompt", task.prompt), ("hint", task.hint), ("explain", task.explain)):
-            yield f"task {number} {part}", text
-
-
 def lesson_texts(lesson, template: bool):
     yield "title", lesson.title
     yield "summary", lesson.summary
     for number, step in enumerate(lesson.steps, start=1):
-        for where, text in student_texts(step.template or step if template else step):
+        for where, text in (step.template or step if template else step).student_texts():
             yield f"step {number} {where}", text
 
 
