@@ -16,19 +16,13 @@ KEYS = sorted({key for key in FIELDS} | {key.rsplit(".", 1)[-1] for key in FIELD
 
 
 def student_texts(name):
-    """(where, text) of everything of the lesson a student reads."""
+    """(where, text) of everything of the lesson a student reads: its title, summary and each step's
+    student texts (Step.student_texts)."""
     lesson = load_lesson(name)
     yield "title", lesson.title
     yield "summary", lesson.summary
     for number, step in enumerate(lesson.steps, start=1):
-        yield f"step {number} title", step.title
-        yield f"step {number} text", step.text
-        for index, question in enumerate(step.questions, start=1):
-            for part in (question.prompt, *question.choices, *question.explain):
-                yield f"step {number} question {index}", part
-        for index, task in enumerate(step.tasks, start=1):
-            for part in (task.prompt, task.hint, task.explain):
-                yield f"step {number} task {index}", part
+        yield from ((f"step {number} {where}", text) for where, text in step.student_texts())
 
 
 @pytest.mark.parametrize("name", lesson_names())

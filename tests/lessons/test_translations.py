@@ -25,22 +25,14 @@ ENGLISH = re.compile(r"\b(?:the|and|of|is|are|you|your|with|from|into|which|this
 
 
 def words(lesson):
-    """(where, text) of every translatable text of a lesson."""
+    """(where, text) of every translatable text of a lesson: its title and summary, each step's student
+    texts (Step.student_texts) and teacher note."""
     yield "title", lesson.title
     yield "summary", lesson.summary
     for number, step in enumerate(lesson.steps, start=1):
-        yield f"step {number} title", step.title
-        yield f"step {number} caption", step.caption
-        yield f"step {number} text", step.text
+        yield from ((f"step {number} {where}", text) for where, text in step.student_texts())
         if step.teacher:
             yield f"step {number} teacher", step.teacher
-        for index, question in enumerate(step.questions, start=1):
-            for part, text in [("prompt", question.prompt), *(("choice", c) for c in question.choices),
-                               *(("explain", e) for e in question.explain)]:
-                yield f"step {number} question {index} {part}", text
-        for index, task in enumerate(step.tasks, start=1):
-            for part, text in (("prompt", task.prompt), ("hint", task.hint), ("explain", task.explain)):
-                yield f"step {number} task {index} {part}", text
 
 
 def numbers(text, language):
